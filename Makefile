@@ -1,0 +1,108 @@
+# modal - 39-DOF vehicle ride model.  `make run` and `make test` set up a
+# fresh Debian machine (tools/deps.sh), build, and run.
+PREFIX  ?= /usr/local
+BINDIR  ?= $(PREFIX)/bin
+DATADIR ?= $(PREFIX)/share/modal
+DESTDIR ?=
+BUILD   ?= build
+CC      ?= cc
+
+PKGS    := lapacke openblas fftw3 inih
+OPT     ?= -O2 -g
+WARN    := -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes
+CPPFLAGS += -Iinclude -Isrc -D_XOPEN_SOURCE=700 -DMODAL_DATADIR='"$(DATADIR)"'
+PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
+PKG_LIBS   = $(shell pkg-config --libs $(PKGS) 2>/dev/null)
+XCFLAGS := -std=c11 $(OPT) $(WARN) $(PKG_CFLAGS) $(CFLAGS)
+LDLIBS  += $(PKG_LIBS) -lpthread -lm
+
+# The numeric core (library) is every src/*.c except the command-line layer.
+CLI_SRC := src/main.c $(wildcard src/cli*.c) $(wildcard src/cmd_*.c)
+LIB_SRC := $(filter-out $(CLI_SRC),$(wildcard src/*.c))
+LIB_OBJ := $(LIB_SRC:src/%.c=$(BUILD)/obj/%.o)
+CLI_OBJ := $(CLI_SRC:src/%.c=$(BUILD)/obj/%.o)
+TEST_SRC := $(wildcard tests/test_*.c)
+TEST_BIN := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
+HDRS := $(wildcard include/*.h src/*.h tests/*.h)
+
+SAN_BUILD := $(BUILD)/san
+SAN_OPT := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined
+
+.PHONY: all build deps run test unit cli-test san-test bench plots fuzz install uninstall clean
+
+all: deps
+	@$(MAKE) --no-print-directory build
+
+deps:
+	@sh tools/deps.sh
+
+build: modal-bin
+modal-bin: $(BUILD)/modal
+	@ln -sf $(BUILD)/modal modal
+
+$(BUILD)/libmodal.a: $(LIB_OBJ)
+	@mkdir -p $(@D)
+	$(AR) rcs $@ $^
+
+$(BUILD)/modal: $(CLI_OBJ) $(BUILD)/libmodal.a
+	$(CC) $(XCFLAGS) $(LDFLAGS) -o $@ $(CLI_OBJ) $(BUILD)/libmodal.a $(LDLIBS)
+
+$(BUILD)/obj/%.o: src/%.c $(HDRS)
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(XCFLAGS) -c -o $@ $<
+
+$(BUILD)/tests/%: tests/%.c $(BUILD)/libmodal.a $(HDRS)
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(XCFLAGS) $(shell pkg-config --cflags cmocka) -o $@ $< \
+	    $(BUILD)/libmodal.a $(LDLIBS) $(shell pkg-config --libs cmocka)
+
+run: deps
+	@$(MAKE) --no-print-directory build
+	./$(BUILD)/modal data/params.ini
+
+# Unit tests (plain build), the same unit tests under ASan+UBSan, then the
+# command-line tests against the built binary.
+test: deps
+	@$(MAKE) --no-print-directory build unit
+	@$(MAKE) --no-print-directory BUILD=$(SAN_BUILD) OPT="$(SAN_OPT)" unit
+	@$(MAKE) --no-print-directory cli-test
+
+unit: $(TEST_BIN)
+	@sh tests/run_unit.sh $(TEST_BIN)
+
+cli-test: $(BUILD)/modal
+	@MODAL=$(abspath $(BUILD)/modal) sh tests/cli/run.sh
+
+# bench/bench_modal.c times the core in-process; bench/run.sh runs it beside
+# the SciPy implementation in bench/ and compares numbers and times.
+$(BUILD)/bench/bench_modal: bench/bench_modal.c $(BUILD)/libmodal.a $(HDRS)
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(XCFLAGS) -o $@ $< $(BUILD)/libmodal.a $(LDLIBS)
+
+bench: deps
+	@sh tools/deps.sh bench
+	@$(MAKE) --no-print-directory build $(BUILD)/bench/bench_modal
+	@MODAL=$(abspath $(BUILD)/modal) BENCH_MODAL=$(abspath $(BUILD)/bench/bench_modal) sh bench/run.sh
+
+plots: all
+	./$(BUILD)/modal plot all data/params.ini -o plots/out
+
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	@mkdir -p $(BUILD)/fuzz
+	clang $(CPPFLAGS) -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined $(PKG_CFLAGS) \
+	    -o $(BUILD)/fuzz/fuzz_params tests/fuzz/fuzz_params.c $(LIB_SRC) $(LDLIBS)
+	$(BUILD)/fuzz/fuzz_params -max_total_time=$(FUZZ_SECONDS) -max_len=4096 tests/fuzz/corpus
+
+install: all
+	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(DATADIR)/plots $(DESTDIR)$(DATADIR)/data
+	install -m 755 $(BUILD)/modal $(DESTDIR)$(BINDIR)/modal
+	install -m 644 plots/*.gp $(DESTDIR)$(DATADIR)/plots/
+	install -m 644 data/params.ini $(DESTDIR)$(DATADIR)/data/
+
+uninstall:
+	rm -f $(DESTDIR)$(BINDIR)/modal
+	rm -rf $(DESTDIR)$(DATADIR)
+
+clean:
+	rm -rf $(BUILD) modal plots/out

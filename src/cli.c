@@ -1,0 +1,292 @@
+/* cli.c - shared command-line layer: options, errors, atomic output files. */
+#include "cli.h"
+
+#include <errno.h>
+#include <limits.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+int cli_exit_code(int status)
+{
+    if (status == MODAL_OK)
+        return 0;
+    return status == MODAL_EINPUT ? 2 : 1;
+}
+
+int cli_fail(const modal_error *err, int status)
+{
+    if (err && err->msg[0])
+        fprintf(stderr, "modal: error: %s\n", err->msg);
+    else
+        fprintf(stderr, "modal: error: %s\n", modal_strerror(status));
+    return cli_exit_code(status);
+}
+
+int cli_usage_error(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    fputs("modal: error: ", stderr);
+    vfprintf(stderr, fmt, ap);
+    fputc('\n', stderr);
+    va_end(ap);
+    return 2;
+}
+
+int cli_common_init(cli_common *c)
+{
+    memset(c, 0, sizeof *c);
+    c->params = modal_params_create();
+    if (!c->params) {
+        fprintf(stderr, "modal: error: out of memory\n");
+        return 1;
+    }
+    return 0;
+}
+
+void cli_common_free(cli_common *c)
+{
+    modal_params_destroy(c->params);
+    free(c->sets);
+    c->params = NULL;
+    c->sets = NULL;
+}
+
+static int take_value(int argc, char **argv, int *i, const char *opt, const char **val)
+{
+    const char *a = argv[*i];
+    size_t len = strlen(opt);
+    if (strncmp(a, opt, len) == 0 && a[len] == '=') { /* --opt=value */
+        *val = a + len + 1;
+        return 0;
+    }
+    if (*i + 1 >= argc) {
+        cli_usage_error("%s needs a value", opt);
+        return -2;
+    }
+    *val = argv[++*i];
+    return 0;
+}
+
+static int is_opt(const char *a, const char *opt)
+{
+    size_t len = strlen(opt);
+    return strncmp(a, opt, len) == 0 && (a[len] == '\0' || a[len] == '=');
+}
+
+int cli_common_option(cli_common *c, int argc, char **argv, int *i)
+{
+    const char *a = argv[*i], *v = NULL;
+    if (is_opt(a, "--set")) {
+        if (take_value(argc, argv, i, "--set", &v) != 0)
+            return -2;
+        const char **s = realloc(c->sets, (size_t)(c->nsets + 1) * sizeof *s);
+        if (!s)
+            return -2;
+        c->sets = s;
+        c->sets[c->nsets++] = v;
+    } else if (is_opt(a, "--format")) {
+        if (take_value(argc, argv, i, "--format", &v) != 0)
+            return -2;
+        if (strcmp(v, "text") == 0) c->format = CLI_TEXT;
+        else if (strcmp(v, "csv") == 0) c->format = CLI_CSV;
+        else if (strcmp(v, "json") == 0) c->format = CLI_JSON;
+        else {
+            cli_usage_error("--format '%s': expected text, csv or json", v);
+            return -2;
+        }
+        c->format_given = 1;
+    } else if (strcmp(a, "-o") == 0 || is_opt(a, "--output")) {
+        if (take_value(argc, argv, i, strcmp(a, "-o") == 0 ? "-o" : "--output", &v) != 0)
+            return -2;
+        c->output = v;
+    } else {
+        return 0;
+    }
+    (*i)++;
+    return 1;
+}
+
+int cli_common_positional(cli_common *c, const char *arg)
+{
+    if (arg[0] == '-' && arg[1] != '\0') {
+        cli_usage_error("unknown option '%s' (see modal help)", arg);
+        return -2;
+    }
+    if (c->param_path) {
+        cli_usage_error("unexpected argument '%s': the parameter file is already '%s'", arg,
+                        c->param_path);
+        return -2;
+    }
+    c->param_path = arg;
+    return 0;
+}
+
+int cli_common_load(cli_common *c)
+{
+    modal_error err;
+    modal_error_clear(&err);
+    int status = MODAL_OK;
+    if (c->param_path)
+        status = modal_params_load_file(c->params, c->param_path, &err);
+    for (int k = 0; status == MODAL_OK && k < c->nsets; k++)
+        status = modal_params_assign(c->params, c->sets[k], &err);
+    if (status == MODAL_OK)
+        status = modal_params_validate(c->params, &err);
+    return status == MODAL_OK ? 0 : cli_fail(&err, status);
+}
+
+int cli_parse(cli_common *c, int argc, char **argv, const char *usage, cli_extra_fn extra,
+              void *ctx)
+{
+    int rc = cli_common_init(c);
+    if (rc != 0)
+        return rc;
+    for (int i = 1; i < argc;) {
+        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
+            fputs(usage, stdout);
+            cli_common_free(c);
+            exit(0);
+        }
+        rc = cli_common_option(c, argc, argv, &i);
+        if (rc == 0 && extra)
+            rc = extra(ctx, argc, argv, &i);
+        if (rc < 0)
+            return 2;
+        if (rc > 0)
+            continue;
+        if (cli_common_positional(c, argv[i]) != 0)
+            return 2;
+        i++;
+    }
+    return cli_common_load(c);
+}
+
+int cli_build(cli_common *c, modal_model **model, modal_modes **modes)
+{
+    modal_error err;
+    modal_error_clear(&err);
+    *model = modal_model_create(c->params, &err);
+    if (!*model)
+        return cli_fail(&err, err.status ? err.status : MODAL_EINTERNAL);
+    if (!(*model)->static_solved)
+        fprintf(stderr, "modal: warning: the stiffness set leaves a free body (a rigid-body "
+                        "mode); no static equilibrium under gravity, cubic springs linearised "
+                        "at zero deflection\n");
+    if (!modes)
+        return 0;
+    *modes = modal_modes_create(*model, &err);
+    if (!*modes) {
+        modal_model_destroy(*model);
+        *model = NULL;
+        return cli_fail(&err, err.status ? err.status : MODAL_EINTERNAL);
+    }
+    if ((*modes)->nrigid > 0)
+        fprintf(stderr, "modal: warning: %d rigid-body mode(s) at 0 Hz: some mass is not held "
+                        "by any spring (check stiffness values that are 0)\n", (*modes)->nrigid);
+    return 0;
+}
+
+int cli_parse_double(const char *opt, const char *s, double *out)
+{
+    char *end = NULL;
+    errno = 0;
+    double v = strtod(s, &end);
+    if (end == s || *end != '\0' || errno == ERANGE || !isfinite(v))
+        return cli_usage_error("%s '%s': expected a finite number", opt, s);
+    *out = v;
+    return 0;
+}
+
+int cli_parse_int(const char *opt, const char *s, int *out)
+{
+    char *end = NULL;
+    errno = 0;
+    long v = strtol(s, &end, 10);
+    if (end == s || *end != '\0' || errno == ERANGE || v <= 0 || v > INT_MAX)
+        return cli_usage_error("%s '%s': expected a positive integer", opt, s);
+    *out = (int)v;
+    return 0;
+}
+
+int cli_output_open(cli_output *o, const char *path)
+{
+    memset(o, 0, sizeof *o);
+    if (!path || strcmp(path, "-") == 0) {
+        o->f = stdout;
+        return 0;
+    }
+    size_t len = strlen(path) + 16;
+    o->path = strdup(path);
+    o->tmp = malloc(len);
+    if (!o->path || !o->tmp) {
+        cli_output_abort(o);
+        return cli_usage_error("out of memory");
+    }
+    snprintf(o->tmp, len, "%s.tmp.XXXXXX", path);
+    int fd = mkstemp(o->tmp);
+    if (fd < 0) {
+        int e = errno;
+        free(o->tmp);
+        o->tmp = NULL;
+        cli_output_abort(o);
+        fprintf(stderr, "modal: error: cannot write output file '%s': %s\n", path, strerror(e));
+        return 2;
+    }
+    o->f = fdopen(fd, "w");
+    if (!o->f) {
+        close(fd);
+        cli_output_abort(o);
+        return cli_usage_error("cannot open output file '%s'", path);
+    }
+    return 0;
+}
+
+int cli_output_commit(cli_output *o)
+{
+    if (!o->tmp) {
+        if (fflush(stdout) != 0)
+            return 1;
+        return 0;
+    }
+    int bad = ferror(o->f);
+    bad |= fclose(o->f) != 0;
+    o->f = NULL;
+    if (bad || rename(o->tmp, o->path) != 0) {
+        fprintf(stderr, "modal: error: cannot write output file '%s': %s\n", o->path,
+                strerror(errno));
+        cli_output_abort(o);
+        return 1;
+    }
+    free(o->tmp);
+    free(o->path);
+    o->tmp = o->path = NULL;
+    return 0;
+}
+
+void cli_output_abort(cli_output *o)
+{
+    if (o->tmp) {
+        if (o->f)
+            fclose(o->f);
+        unlink(o->tmp);
+    }
+    free(o->tmp);
+    free(o->path);
+    memset(o, 0, sizeof *o);
+}
+
+void cli_progress(const char *what, size_t done, size_t total)
+{
+    if (!isatty(STDERR_FILENO) || total == 0)
+        return;
+    int width = 40, filled = (int)((double)width * (double)done / (double)total);
+    fprintf(stderr, "\r%s [%.*s%*s] %zu/%zu", what, filled,
+            "########################################", width - filled, "", done, total);
+    if (done == total)
+        fputc('\n', stderr);
+    fflush(stderr);
+}

@@ -1,0 +1,206 @@
+/* cmd_modes.c - `modal modes`: every mode, sorted by frequency, with the body,
+ * seat and head modes picked out above the table. */
+#include <math.h>
+#include <string.h>
+
+#include "cli.h"
+#include "cmds.h"
+
+const char cmd_modes_usage[] =
+    "usage: modal [modes] params.ini [--format text|csv|json] [--energy] [-o FILE] [--set K=V]...\n"
+    "\n"
+    "Undamped modes (K phi = w^2 M phi, mass-normalised) and damped modes of the\n"
+    "state matrix, each matched to its undamped mode.  Overdamped modes (real\n"
+    "eigenvalues) are reported with their two decay rates instead of a damped\n"
+    "frequency, and an equivalent damping ratio >= 1.  `group` is the DOF group\n"
+    "holding the largest share of the mode's kinetic energy (summed over\n"
+    "repeated-frequency clusters, so it does not depend on the eigenbasis).\n"
+    "\n"
+    "  --energy   CSV/JSON/text: add the energy share of every group\n"
+    "CSV header: mode,f_undamped_hz,f_damped_hz,damping_ratio,group,energy_share\n"
+    "(f_damped_hz is empty for overdamped and rigid-body modes).\n";
+
+typedef struct modes_opts {
+    int energy;
+} modes_opts;
+
+static int modes_option(void *ctx, int argc, char **argv, int *i)
+{
+    (void)argc;
+    modes_opts *o = ctx;
+    if (strcmp(argv[*i], "--energy") == 0) {
+        o->energy = 1;
+        (*i)++;
+        return 1;
+    }
+    return 0;
+}
+
+static double share(const modal_modes *md, size_t k)
+{
+    return md->energy[k * MODAL_NGROUPS + (size_t)md->group[k]];
+}
+
+/* The two largest groups of a mode, "head 62% + back 20%". */
+static void describe(const modal_modes *md, size_t k, char *buf, size_t size)
+{
+    const double *e = md->energy + k * MODAL_NGROUPS;
+    int a = md->group[k], b = -1;
+    for (int g = 0; g < MODAL_NGROUPS; g++)
+        if (g != a && (b < 0 || e[g] > e[b]))
+            b = g;
+    if (b >= 0 && e[b] >= 0.05)
+        snprintf(buf, size, "%s %.0f%% + %s %.0f%%", modal_group_name(a), 100 * e[a],
+                 modal_group_name(b), 100 * e[b]);
+    else
+        snprintf(buf, size, "%s %.0f%%", modal_group_name(a), 100 * e[a]);
+}
+
+static void damped_text(const modal_modes *md, size_t k, char *buf, size_t size)
+{
+    if (md->f_hz[k] == 0.0)
+        snprintf(buf, size, "%-9s %-7s %s", "rigid", "-", "");
+    else if (md->overdamped[k])
+        snprintf(buf, size, "%-9s %-7.3f decay %.3g, %.3g 1/s", "overdamp", md->zeta[k],
+                 md->decay[2 * k], md->decay[2 * k + 1]);
+    else
+        snprintf(buf, size, "%-9.4f %-7.4f", md->f_damped_hz[k], md->zeta[k]);
+}
+
+static void summary_line(FILE *f, const modal_modes *md, const char *label, int group)
+{
+    int k = modal_modes_first_of_group(md, group);
+    if (k < 0)
+        return;
+    char d[96];
+    damped_text(md, (size_t)k, d, sizeof d);
+    fprintf(f, "  %-18s mode %2d  %8.4f Hz   %s\n", label, k + 1, md->f_hz[k], d);
+}
+
+static void write_text(FILE *f, const modal_model *m, const modal_modes *md, const char *src,
+                       int energy)
+{
+    fprintf(f, "modal: %s: %zu DOF, %zu modes", src, m->n, md->n);
+    if (md->nrigid)
+        fprintf(f, " (%d rigid-body)", md->nrigid);
+    fprintf(f, "\n\nbody, seat and head modes (lowest of each group):\n");
+    static const struct { const char *label; int group; } picks[] = {
+        {"body bounce", MODAL_G_BOUNCE}, {"body pitch", MODAL_G_PITCH}, {"body roll", MODAL_G_ROLL},
+        {"front wheel hop", MODAL_G_FRONT_WHEEL}, {"rear wheel hop", MODAL_G_REAR_WHEEL},
+        {"seat", MODAL_G_SEAT}, {"occupant pelvis", MODAL_G_PELVIS}, {"occupant head", MODAL_G_HEAD}};
+    for (size_t i = 0; i < sizeof picks / sizeof picks[0]; i++)
+        summary_line(f, md, picks[i].label, picks[i].group);
+    fprintf(f, "\n%4s %10s %-9s %-7s %-30s %s\n", "mode", "f_n (Hz)", "f_d (Hz)", "zeta",
+            "", "kinetic energy");
+    for (size_t k = 0; k < md->n; k++) {
+        char d[96], e[96];
+        damped_text(md, k, d, sizeof d);
+        describe(md, k, e, sizeof e);
+        fprintf(f, "%4zu %10.4f %-48s %s\n", k + 1, md->f_hz[k], d, e);
+        if (!energy)
+            continue;
+        for (int g = 0; g < MODAL_NGROUPS; g++)
+            if (md->energy[k * MODAL_NGROUPS + (size_t)g] >= 0.005)
+                fprintf(f, "%16s %-16s %6.2f%%\n", "", modal_group_name(g),
+                        100 * md->energy[k * MODAL_NGROUPS + (size_t)g]);
+    }
+}
+
+static void write_csv(FILE *f, const modal_modes *md, int energy)
+{
+    fprintf(f, "mode,f_undamped_hz,f_damped_hz,damping_ratio,group,energy_share");
+    if (energy)
+        for (int g = 0; g < MODAL_NGROUPS; g++)
+            fprintf(f, ",e_%s", modal_group_name(g));
+    fputc('\n', f);
+    for (size_t k = 0; k < md->n; k++) {
+        fprintf(f, "%zu,%.10g,", k + 1, md->f_hz[k]);
+        if (!isnan(md->f_damped_hz[k]))
+            fprintf(f, "%.10g", md->f_damped_hz[k]);
+        fputc(',', f);
+        if (!isnan(md->zeta[k]))
+            fprintf(f, "%.10g", md->zeta[k]);
+        fprintf(f, ",%s,%.6f", modal_group_name(md->group[k]), share(md, k));
+        if (energy)
+            for (int g = 0; g < MODAL_NGROUPS; g++)
+                fprintf(f, ",%.6f", md->energy[k * MODAL_NGROUPS + (size_t)g]);
+        fputc('\n', f);
+    }
+}
+
+static void json_number(FILE *f, double v)
+{
+    if (isnan(v))
+        fputs("null", f);
+    else
+        fprintf(f, "%.10g", v);
+}
+
+static void json_string(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; *s; s++) {
+        if (*s == '"' || *s == '\\')
+            fprintf(f, "\\%c", *s);
+        else if ((unsigned char)*s < 0x20)
+            fprintf(f, "\\u%04x", (unsigned char)*s);
+        else
+            fputc(*s, f);
+    }
+    fputc('"', f);
+}
+
+static void write_json(FILE *f, const modal_model *m, const modal_modes *md, const char *src)
+{
+    fprintf(f, "{\"source\": ");
+    json_string(f, src);
+    fprintf(f, ", \"ndof\": %zu, \"nrigid\": %d, \"modes\": [", m->n, md->nrigid);
+    for (size_t k = 0; k < md->n; k++) {
+        fprintf(f, "%s\n  {\"mode\": %zu, \"f_undamped_hz\": ", k ? "," : "", k + 1);
+        json_number(f, md->f_hz[k]);
+        fprintf(f, ", \"f_damped_hz\": ");
+        json_number(f, md->f_damped_hz[k]);
+        fprintf(f, ", \"damping_ratio\": ");
+        json_number(f, md->zeta[k]);
+        fprintf(f, ", \"overdamped\": %s, \"decay_rates\": [", md->overdamped[k] ? "true" : "false");
+        if (md->overdamped[k]) {
+            json_number(f, md->decay[2 * k]);
+            fputs(", ", f);
+            json_number(f, md->decay[2 * k + 1]);
+        }
+        fprintf(f, "], \"group\": \"%s\", \"energy_share\": %.6f, \"energy\": {",
+                modal_group_name(md->group[k]), share(md, k));
+        for (int g = 0; g < MODAL_NGROUPS; g++)
+            fprintf(f, "%s\"%s\": %.6f", g ? ", " : "", modal_group_name(g),
+                    md->energy[k * MODAL_NGROUPS + (size_t)g]);
+        fputs("}}", f);
+    }
+    fputs("\n]}\n", f);
+}
+
+int cmd_modes(int argc, char **argv)
+{
+    cli_common c;
+    modes_opts o = {0};
+    modal_model *m = NULL;
+    modal_modes *md = NULL;
+    cli_output out = {0};
+    int rc = cli_parse(&c, argc, argv, cmd_modes_usage, modes_option, &o);
+    if (rc == 0)
+        rc = cli_build(&c, &m, &md);
+    if (rc == 0)
+        rc = cli_output_open(&out, c.output);
+    if (rc == 0) {
+        if (c.format == CLI_CSV)
+            write_csv(out.f, md, o.energy);
+        else if (c.format == CLI_JSON)
+            write_json(out.f, m, md, modal_params_source(c.params));
+        else
+            write_text(out.f, m, md, modal_params_source(c.params), o.energy);
+        rc = cli_output_commit(&out);
+    }
+    modal_modes_destroy(md);
+    modal_model_destroy(m);
+    cli_common_free(&c);
+    return rc;
+}

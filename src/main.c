@@ -1,0 +1,104 @@
+/* main.c - `modal` command dispatch, --help, --version. */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+#include "cmds.h"
+
+/* OpenBLAS threading costs more than it saves on 39x39 problems; the sweep
+ * uses its own worker threads. */
+void openblas_set_num_threads(int num_threads);
+
+typedef struct command {
+    const char *name;
+    cli_command_fn fn;
+    const char *usage;
+    const char *summary;
+} command;
+
+#define CMD(n, s) { #n, cmd_##n, cmd_##n##_usage, s }
+static const command commands[] = {
+    CMD(modes, "natural frequencies, damping and energy shares of every mode (default)"),
+    CMD(static, "static equilibrium under gravity: sag of every DOF and element"),
+    CMD(matrices, "write M, C, K (and road input matrices) as Matrix Market or CSV"),
+    CMD(shapes, "write mode shapes per named DOF"),
+    CMD(defaults, "print a complete, commented parameter file"),
+    CMD(frf, "frequency response road -> seats, heads, body"),
+    CMD(comfort, "ISO 2631-1 comfort on an ISO 8608 road"),
+    CMD(step, "the paper's step run in the time domain"),
+    CMD(run, "time-domain run over a bump, pothole, random or measured road"),
+    CMD(plot, "render pictures with gnuplot (frf, modes, step, comfort, sweep, all)"),
+    CMD(report, "write a comfort report (Markdown + HTML + PNG)"),
+    CMD(sweep, "vary one or two parameters and compare comfort and modes"),
+    CMD(compare, "compare whole designs (parameter files) side by side"),
+};
+#define NCOMMANDS (sizeof commands / sizeof commands[0])
+
+static const command *find_command(const char *name)
+{
+    for (size_t i = 0; i < NCOMMANDS; i++)
+        if (strcmp(commands[i].name, name) == 0)
+            return &commands[i];
+    return NULL;
+}
+
+static void print_help(FILE *f)
+{
+    fprintf(f,
+            "usage: modal [COMMAND] [params.ini] [options]\n"
+            "\n"
+            "Ride analysis of the 39-DOF vehicle-seat-occupant model (Tuncdamar 2021).\n"
+            "`modal params.ini` is `modal modes params.ini`.\n"
+            "\n"
+            "commands:\n");
+    for (size_t i = 0; i < NCOMMANDS; i++)
+        fprintf(f, "  %-10s %s\n", commands[i].name, commands[i].summary);
+    fprintf(f,
+            "\n"
+            "options every command takes:\n"
+            "  --set SECTION[.N].KEY=VALUE  override a parameter (repeatable)\n"
+            "  --format text|csv|json       output format (where offered)\n"
+            "  -o, --output FILE            write to FILE (atomically) instead of stdout\n"
+            "\n"
+            "  modal help COMMAND    options of one command\n"
+            "  modal --version\n"
+            "\n"
+            "exit status: 0 success, 1 internal failure, 2 bad input\n");
+}
+
+int main(int argc, char **argv)
+{
+    openblas_set_num_threads(1);
+    if (argc < 2) {
+        print_help(stderr);
+        return 2;
+    }
+    const char *first = argv[1];
+    if (strcmp(first, "--help") == 0 || strcmp(first, "-h") == 0) {
+        print_help(stdout);
+        return 0;
+    }
+    if (strcmp(first, "--version") == 0) {
+        printf("modal %s\n", MODAL_VERSION);
+        return 0;
+    }
+    if (strcmp(first, "help") == 0) {
+        if (argc < 3) {
+            print_help(stdout);
+            return 0;
+        }
+        const command *c = find_command(argv[2]);
+        if (!c)
+            return cli_usage_error("help: unknown command '%s' (see modal --help)", argv[2]);
+        fputs(c->usage, stdout);
+        return 0;
+    }
+    const command *c = find_command(first);
+    if (c)
+        return c->fn(argc - 1, argv + 1);
+    if (first[0] == '-')
+        return cli_usage_error("unknown option '%s' before the command (see modal --help)", first);
+    if (strchr(first, '.') || strchr(first, '/'))
+        return cmd_modes(argc, argv); /* modal params.ini: argv[0] acts as the name */
+    return cli_usage_error("unknown command '%s' (see modal --help)", first);
+}

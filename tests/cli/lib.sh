@@ -1,0 +1,60 @@
+# Helpers for CLI tests: source this, then call check_* ; each prints
+# "ok NAME" or "not ok NAME: reason".  $MODAL is the binary, $T a temp dir.
+: "${MODAL:?}"
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+DATA=$(cd "$(dirname "$0")/../../data" && pwd)
+FIX=$(cd "$(dirname "$0")/fixtures" 2>/dev/null && pwd)
+
+ok() { echo "ok $1"; }
+notok() { echo "not ok $1: $2"; }
+
+# run_modal ARGS... : runs $MODAL, stdout -> $T/out, stderr -> $T/err, status -> $RC
+run_modal() {
+  "$MODAL" "$@" >"$T/out" 2>"$T/err" </dev/null
+  RC=$?
+}
+
+# check_fails NAME STATUS PATTERN ARGS... : expects exit STATUS and stderr
+# matching the grep -E PATTERN, and no crash.
+check_fails() {
+  name=$1; want=$2; pat=$3; shift 3
+  run_modal "$@"
+  if [ "$RC" -ne "$want" ]; then notok "$name" "status $RC, want $want; stderr: $(head -c 300 "$T/err")"; return; fi
+  if ! grep -Eq -- "$pat" "$T/err"; then notok "$name" "stderr lacks /$pat/: $(head -c 300 "$T/err")"; return; fi
+  ok "$name"
+}
+
+# check_ok NAME ARGS... : expects exit 0
+check_ok() {
+  name=$1; shift
+  run_modal "$@"
+  if [ "$RC" -ne 0 ]; then notok "$name" "status $RC; stderr: $(head -c 300 "$T/err")"; return 1; fi
+  ok "$name"
+}
+
+# csv_compare NAME GOT WANT RTOL ATOL : same header, same shape, every numeric
+# field |got-want| <= atol + rtol*|want|, text fields equal.
+csv_compare() {
+  name=$1; got=$2; want=$3; rtol=$4; atol=$5
+  msg=$(awk -F, -v rtol="$rtol" -v atol="$atol" '
+    NR == FNR { w[FNR] = $0; nw = FNR; next }
+    { ng = FNR
+      if (FNR > nw) { print "extra row " FNR; exit 1 }
+      n = split(w[FNR], b, ","); m = split($0, a, ",")
+      if (n != m) { print "row " FNR ": " m " fields, want " n; exit 1 }
+      for (i = 1; i <= n; i++) {
+        if (a[i] ~ /^[-+]?[0-9.]+([eE][-+]?[0-9]+)?$/ && b[i] ~ /^[-+]?[0-9.]+([eE][-+]?[0-9]+)?$/) {
+          d = a[i] - b[i]; if (d < 0) d = -d; s = b[i]; if (s < 0) s = -s
+          if (d > atol + rtol * s) { print "row " FNR " col " i ": " a[i] " vs " b[i]; exit 1 }
+        } else if (a[i] != b[i]) { print "row " FNR " col " i ": \"" a[i] "\" vs \"" b[i] "\""; exit 1 }
+      }
+    }
+    END { if (ng < nw) { print "missing rows: " ng " of " nw; exit 1 } }' "$want" "$got")
+  if [ $? -ne 0 ]; then notok "$name" "$msg"; else ok "$name"; fi
+}
+
+# check_no_file NAME PATH : the path must not exist (no partial output)
+check_no_file() {
+  if [ -e "$2" ]; then notok "$1" "$2 exists"; else ok "$1"; fi
+}

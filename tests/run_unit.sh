@@ -1,0 +1,8 @@
+#!/bin/sh
+# Run each cmocka test binary; print a plain "N passed, N failed" summary.
+pass=0; fail=0
+for t in "$@"; do
+  if "$t"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAILED: $t" >&2; fi
+done
+echo "unit: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
