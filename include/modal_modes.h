@@ -47,7 +47,8 @@ typedef struct modal_modes {
     size_t ns;                /* 2n states */
     double complex *lambda;   /* ns eigenvalues */
     double complex *V;        /* ns x ns right eigenvectors, column-major */
-    double complex *Vinv;     /* ns x ns, V^-1 */
+    double complex *Vinv;     /* ns x ns, V^-1; NULL if the state matrix is defective
+                                 (e.g. an undamped rigid-body mode): use a direct solve */
     int *match;               /* ns, undamped mode index of each eigenvalue */
 } modal_modes;
 

@@ -151,9 +151,9 @@ int cli_parse(cli_common *c, int argc, char **argv, const char *usage, cli_extra
             cli_common_free(c);
             exit(0);
         }
-        rc = cli_common_option(c, argc, argv, &i);
-        if (rc == 0 && extra)
-            rc = extra(ctx, argc, argv, &i);
+        rc = extra ? extra(ctx, argc, argv, &i) : 0; /* a command may override */
+        if (rc == 0)
+            rc = cli_common_option(c, argc, argv, &i);
         if (rc < 0)
             return 2;
         if (rc > 0)

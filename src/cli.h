@@ -55,8 +55,8 @@ int cli_common_option(cli_common *c, int argc, char **argv, int *i);
 /* Take a positional parameter file; a second one is an error (-2). */
 int cli_common_positional(cli_common *c, const char *arg);
 
-/* Parse a command's arguments (argv[0] is the command name): common options,
- * then `extra` (may be NULL) for command-specific ones — it returns 1 if it
+/* Parse a command's arguments (argv[0] is the command name): `extra` (may be
+ * NULL) for command-specific ones first, then the common options — it returns 1 if it
  * consumed argv[*i] (advancing *i past it and its value), 0 if it does not
  * know it, -2 after printing an error — then one positional parameter file.
  * Finally loads and validates the parameters.  Returns 0 or an exit code. */

@@ -86,13 +86,19 @@ static int eigen_decompose(const modal_model *m, modal_modes *md, modal_error *e
     memcpy(md->Vinv, md->V, ns * ns * sizeof *md->Vinv);
     info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, (lapack_int)ns, (lapack_int)ns, md->Vinv,
                           (lapack_int)ns, ipiv);
+    double rcond = 0.0, anorm = LAPACKE_zlange(LAPACK_COL_MAJOR, '1', (lapack_int)ns,
+                                               (lapack_int)ns, md->V, (lapack_int)ns);
+    if (info == 0)
+        info = LAPACKE_zgecon(LAPACK_COL_MAJOR, '1', (lapack_int)ns, md->Vinv, (lapack_int)ns,
+                              anorm, &rcond);
+    if (info == 0 && rcond < 1e-12)
+        info = 1; /* numerically defective: V^-1 would be meaningless */
     if (info == 0)
         info = LAPACKE_zgetri(LAPACK_COL_MAJOR, (lapack_int)ns, md->Vinv, (lapack_int)ns, ipiv);
-    if (info != 0)
-        status = modal_error_set(err, MODAL_ESINGULAR,
-                                 "the damped eigenvectors are linearly dependent (defective "
-                                 "state matrix, e.g. critically damped or rigid-body modes); "
-                                 "modal superposition is not possible");
+    if (info != 0) { /* defective (e.g. undamped rigid-body mode): no V^-1 */
+        free(md->Vinv);
+        md->Vinv = NULL;
+    }
 cleanup:
     free(A);
     free(vr);

@@ -330,8 +330,10 @@ typedef struct load_ctx {
     const char *name;  /* file name for messages */
     int line;          /* current line number, kept by the reader */
     int line_done;     /* the last chunk read ended a line */
+    int section_line;  /* line of the last [section] header */
     modal_error *err;
     int failed;
+    int fail_line;     /* line of the handler's error */
     /* reader state */
     FILE *f;
     const char *text;
@@ -339,8 +341,14 @@ typedef struct load_ctx {
 
 static void next_line(load_ctx *c, const char *chunk)
 {
-    if (c->line_done)
+    if (c->line_done) {
         c->line++;
+        const char *s = chunk;
+        while (*s == ' ' || *s == '\t')
+            s++;
+        if (*s == '[')
+            c->section_line = c->line;
+    }
     size_t n = strlen(chunk);
     c->line_done = n > 0 && chunk[n - 1] == '\n';
 }
@@ -379,6 +387,7 @@ static int handler(void *user, const char *section, const char *key, const char 
     size_t base = 0;
     int inst = 0;
     c->failed = 1;
+    c->fail_line = c->line;
     if (!section[0]) {
         modal_error_set(c->err, MODAL_EINPUT, "%s:%d: key '%s' is outside a section "
                         "(start with a header such as [seat])", c->name, c->line, key);
@@ -389,12 +398,12 @@ static int handler(void *user, const char *section, const char *key, const char 
         char sec[64];
         snprintf(sec, sizeof sec, "%.*s", (int)base, section);
         modal_error_set(c->err, MODAL_EINPUT, "%s:%d: unknown section [%s] (did you mean [%s]?)",
-                        c->name, c->line, section, suggest_section(sec));
+                        c->name, c->section_line, section, suggest_section(sec));
         return 0;
     }
     if (inst > 0 && scope == MODAL_SCOPE_GLOBAL) {
         modal_error_set(c->err, MODAL_EINPUT, "%s:%d: section [%s]: [%.*s] has no per-instance "
-                        "values (use [%.*s])", c->name, c->line, section, (int)base, section,
+                        "values (use [%.*s])", c->name, c->section_line, section, (int)base, section,
                         (int)base, section);
         return 0;
     }
@@ -420,7 +429,7 @@ static int handler(void *user, const char *section, const char *key, const char 
 
 static int finish_parse(load_ctx *c, int rc)
 {
-    if (c->failed)
+    if (c->failed && !(rc > 0 && rc < c->fail_line)) /* else a syntax error came first */
         return MODAL_EINPUT;
     if (rc == -2)
         return modal_error_set(c->err, MODAL_ENOMEM, "%s: out of memory while parsing", c->name);

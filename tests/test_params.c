@@ -1,0 +1,185 @@
+/* test_params.c - parameter schema, INI loading, --set, validation, writing. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "test_util.h"
+
+static modal_params *load(const char *text, int want_status, const char *want_msg)
+{
+    modal_params *p = modal_params_create();
+    modal_error err;
+    modal_error_clear(&err);
+    int status = modal_params_load_string(p, text, "t.ini", &err);
+    if (status == MODAL_OK)
+        status = modal_params_validate(p, &err);
+    if (status != want_status)
+        fail_msg("status %d (%s), want %d", status, err.msg, want_status);
+    if (want_msg && !strstr(err.msg, want_msg))
+        fail_msg("message \"%s\" lacks \"%s\"", err.msg, want_msg);
+    return p;
+}
+
+static void test_defaults_are_the_papers(void **state)
+{
+    (void)state;
+    modal_params *p = modal_params_create();
+    assert_close(modal_params_value(p, MODAL_P_BODY_MASS, 0), 1506.0, 0);
+    assert_close(modal_params_value(p, MODAL_P_SEAT_K, 3), 15000.0, 0);
+    assert_close(modal_params_value(p, MODAL_P_TYRE_K, 1), 313767.0, 0);
+    assert_close(modal_params_value(p, MODAL_P_AB8_C, 2), 3542.0, 0);
+    assert_close(modal_params_value(p, MODAL_P_DIAPHRAGM_MASS, 4), 0.4629, 0);
+    double v;
+    assert_int_equal(modal_params_get(p, "suspension.stiffness", &v, NULL), MODAL_OK);
+    assert_close(v, 30416.0, 0);
+    assert_int_equal(modal_params_get(p, "vehicle.speed", &v, NULL), MODAL_OK);
+    assert_close(v, 20.0, 0);
+    assert_int_equal(modal_params_validate(p, NULL), MODAL_OK);
+    modal_params_destroy(p);
+}
+
+static void test_required_keys_exist(void **state)
+{
+    (void)state;
+    static const char *const keys[] = {"seat.stiffness", "seat.damping", "seat.mass",
+                                       "suspension.stiffness", "suspension.damping",
+                                       "wheel.tyre_stiffness", "body.mass", "vehicle.speed"};
+    for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++)
+        assert_true(modal_param_lookup(keys[i], NULL) >= 0);
+    int inst = -1;
+    assert_int_equal(modal_param_lookup("seat.2.stiffness", &inst), MODAL_P_SEAT_K);
+    assert_int_equal(inst, 2);
+    assert_int_equal(modal_param_lookup("seat.5.stiffness", NULL), -1);
+    assert_int_equal(modal_param_lookup("body.2.mass", NULL), -1); /* global: no instances */
+    assert_int_equal(modal_param_lookup("seat.stifness", NULL), -1);
+    assert_string_equal(modal_param_suggest("seat.stifness"), "seat.stiffness");
+}
+
+static void test_group_and_instance_values(void **state)
+{
+    (void)state;
+    modal_params *p = load("[seat]\nstiffness = 12000\n[seat.2]\nstiffness = 9000 ; softer\n"
+                           "[wheel.3]\ntyre_stiffness=2e5\n[seat.4]\noccupied = false\n",
+                           MODAL_OK, NULL);
+    assert_close(modal_params_value(p, MODAL_P_SEAT_K, 1), 12000.0, 0);
+    assert_close(modal_params_value(p, MODAL_P_SEAT_K, 2), 9000.0, 0);
+    assert_close(modal_params_value(p, MODAL_P_TYRE_K, 3), 2e5, 0);
+    assert_close(modal_params_value(p, MODAL_P_TYRE_K, 1), 313767.0, 0);
+    assert_close(modal_params_value(p, MODAL_P_SEAT_OCCUPIED, 4), 0.0, 0);
+    assert_close(modal_params_value(p, MODAL_P_SEAT_OCCUPIED, 3), 1.0, 0);
+    /* a later group value does not undo an instance override */
+    assert_int_equal(modal_params_set(p, "seat.stiffness", 8000.0, NULL), MODAL_OK);
+    assert_close(modal_params_value(p, MODAL_P_SEAT_K, 2), 9000.0, 0);
+    assert_close(modal_params_value(p, MODAL_P_SEAT_K, 1), 8000.0, 0);
+    assert_string_equal(modal_params_source(p), "t.ini");
+    modal_params_destroy(p);
+}
+
+static void test_bad_files_name_line_and_key(void **state)
+{
+    (void)state;
+    modal_params_destroy(load("[seat]\nmass = 90\nstifness = 1\n", MODAL_EINPUT,
+                              "t.ini:3: unknown key 'stifness' in [seat] (did you mean 'stiffness'?)"));
+    modal_params_destroy(load("[seats]\nmass = 90\n", MODAL_EINPUT,
+                              "t.ini:1: unknown section [seats] (did you mean [seat]?)"));
+    modal_params_destroy(load("[seat.7]\nmass = 90\n", MODAL_EINPUT, "t.ini:1: unknown section [seat.7]"));
+    modal_params_destroy(load("[body.2]\nmass = 90\n", MODAL_EINPUT, "no per-instance values"));
+    modal_params_destroy(load("[body]\nmass = heavy\n", MODAL_EINPUT, "t.ini:2: [body] mass = 'heavy': expected a number"));
+    modal_params_destroy(load("[body]\nmass = nan\n", MODAL_EINPUT, "expected a finite number"));
+    modal_params_destroy(load("[body]\nmass = 1e999\n", MODAL_EINPUT, "expected a finite number"));
+    modal_params_destroy(load("[body]\n\nmass\n", MODAL_EINPUT, "t.ini:3: syntax error"));
+    modal_params_destroy(load("[body\nmass = 3\n", MODAL_EINPUT, "t.ini:1: syntax error"));
+    modal_params_destroy(load("mass = 3\n", MODAL_EINPUT, "t.ini:1: key 'mass' is outside a section"));
+    modal_params_destroy(load("[seat]\noccupied = maybe\n", MODAL_EINPUT, "expected true or false"));
+    modal_params_destroy(load("[body]\nmass = 0\n", MODAL_EINPUT, "t.ini:2: body.mass = 0: expected a finite number > 0"));
+    modal_params_destroy(load("[occupant.3]\nhead_mass = -5\n", MODAL_EINPUT, "t.ini:2: occupant.3.head_mass = -5"));
+    modal_params_destroy(load("[suspension]\ndamping = -1\n", MODAL_EINPUT, "expected a finite number >= 0"));
+    /* cubic coefficients may be negative (softening) */
+    modal_params_destroy(load("[suspension]\nstiffness_cubic = -1e3\n", MODAL_OK, NULL));
+}
+
+static void test_assign_messages(void **state)
+{
+    (void)state;
+    modal_params *p = modal_params_create();
+    modal_error err;
+    assert_int_equal(modal_params_assign(p, "seat.2.stiffness=11000", &err), MODAL_OK);
+    assert_close(modal_params_value(p, MODAL_P_SEAT_K, 2), 11000.0, 0);
+    assert_int_equal(modal_params_assign(p, "seat.stiffnes=1", &err), MODAL_EINPUT);
+    assert_non_null(strstr(err.msg, "--set 'seat.stiffnes=1': unknown parameter 'seat.stiffnes' (did you mean 'seat.stiffness'?)"));
+    assert_int_equal(modal_params_assign(p, "seat.stiffness", &err), MODAL_EINPUT);
+    assert_non_null(strstr(err.msg, "expected SECTION[.N].KEY=VALUE"));
+    assert_int_equal(modal_params_assign(p, "body.mass=abc", &err), MODAL_EINPUT);
+    assert_non_null(strstr(err.msg, "expected a number"));
+    assert_int_equal(modal_params_assign(p, "body.mass=-3", &err), MODAL_OK);
+    assert_int_equal(modal_params_validate(p, &err), MODAL_EINPUT);
+    assert_non_null(strstr(err.msg, "--set 'body.mass=-3': body.mass = -3: expected a finite number > 0"));
+    assert_int_equal(modal_params_set(p, "seat.damping", -1.0, &err), MODAL_EINPUT);
+    modal_params_destroy(p);
+}
+
+static void test_missing_file(void **state)
+{
+    (void)state;
+    modal_params *p = modal_params_create();
+    modal_error err;
+    assert_int_equal(modal_params_load_file(p, "/nonexistent/params.ini", &err), MODAL_EINPUT);
+    assert_non_null(strstr(err.msg, "cannot open parameter file '/nonexistent/params.ini'"));
+    modal_params_destroy(p);
+}
+
+/* write -> load gives back exactly the same values (shortest round-trip text). */
+static void test_write_round_trip(void **state)
+{
+    (void)state;
+    modal_params *p = modal_params_create(), *q = modal_params_create();
+    assert_int_equal(modal_params_assign(p, "seat.3.stiffness=12345.678901234", NULL), MODAL_OK);
+    assert_int_equal(modal_params_assign(p, "wheel.2.tyre_stiffness_cubic=-1e7", NULL), MODAL_OK);
+    assert_int_equal(modal_params_assign(p, "seat.1.occupied=no", NULL), MODAL_OK);
+    assert_int_equal(modal_params_assign(p, "geometry.d1=0.1", NULL), MODAL_OK);
+    FILE *f = tmpfile();
+    assert_non_null(f);
+    assert_int_equal(modal_params_write(p, f), MODAL_OK);
+    long len = ftell(f);
+    rewind(f);
+    char *text = calloc((size_t)len + 1, 1);
+    assert_int_equal(fread(text, 1, (size_t)len, f), (size_t)len);
+    fclose(f);
+    modal_error err;
+    if (modal_params_load_string(q, text, "written", &err) != MODAL_OK)
+        fail_msg("%s", err.msg);
+    for (int id = 0; id < MODAL_NPARAMS; id++)
+        for (int inst = 0; inst <= 4; inst++)
+            assert_true(modal_params_value(p, id, inst) == modal_params_value(q, id, inst));
+    free(text);
+    modal_params_destroy(p);
+    modal_params_destroy(q);
+}
+
+static void test_clone_is_independent(void **state)
+{
+    (void)state;
+    modal_params *p = modal_params_create();
+    modal_params *q = modal_params_clone(p);
+    assert_int_equal(modal_params_set(q, "body.mass", 1000.0, NULL), MODAL_OK);
+    assert_close(modal_params_value(p, MODAL_P_BODY_MASS, 0), 1506.0, 0);
+    assert_close(modal_params_value(q, MODAL_P_BODY_MASS, 0), 1000.0, 0);
+    modal_params_destroy(p);
+    modal_params_destroy(q);
+    modal_params_destroy(NULL);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_defaults_are_the_papers),
+        cmocka_unit_test(test_required_keys_exist),
+        cmocka_unit_test(test_group_and_instance_values),
+        cmocka_unit_test(test_bad_files_name_line_and_key),
+        cmocka_unit_test(test_assign_messages),
+        cmocka_unit_test(test_missing_file),
+        cmocka_unit_test(test_write_round_trip),
+        cmocka_unit_test(test_clone_is_independent),
+    };
+    return cmocka_run_group_tests_name("params", tests, NULL, NULL);
+}
