@@ -92,7 +92,8 @@ fuzz: deps
 	@mkdir -p $(BUILD)/fuzz
 	clang $(CPPFLAGS) -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined $(PKG_CFLAGS) \
 	    -o $(BUILD)/fuzz/fuzz_params tests/fuzz/fuzz_params.c $(LIB_SRC) $(LDLIBS)
-	$(BUILD)/fuzz/fuzz_params -max_total_time=$(FUZZ_SECONDS) -max_len=4096 tests/fuzz/corpus
+	@mkdir -p $(BUILD)/fuzz/corpus && cp tests/fuzz/corpus/* $(BUILD)/fuzz/corpus/
+	$(BUILD)/fuzz/fuzz_params -max_total_time=$(FUZZ_SECONDS) -max_len=4096 $(BUILD)/fuzz/corpus
 
 install: all
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(DATADIR)/plots $(DESTDIR)$(DATADIR)/data

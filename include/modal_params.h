@@ -88,8 +88,8 @@ modal_params *modal_params_create(void);
 modal_params *modal_params_clone(const modal_params *p);
 void modal_params_destroy(modal_params *p); /* NULL is a no-op */
 
-/* Read an INI file over the current values.  Errors (MODAL_EINPUT, or
- * MODAL_EIO for an unreadable file) name the file, line and key. */
+/* Read an INI file over the current values.  Errors (MODAL_EINPUT, also for
+ * a missing or unreadable file) name the file, line and key. */
 int modal_params_load_file(modal_params *p, const char *path, modal_error *err);
 
 /* Same from a NUL-terminated text; `name` is used in messages. */

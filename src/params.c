@@ -446,13 +446,14 @@ int modal_params_load_file(modal_params *p, const char *path, modal_error *err)
     load_ctx c = {.p = p, .name = path, .line_done = 1, .err = err};
     c.f = fopen(path, "r");
     if (!c.f)
-        return modal_error_set(err, errno == ENOENT ? MODAL_EINPUT : MODAL_EIO,
-                               "cannot open parameter file '%s': %s", path, strerror(errno));
+        return modal_error_set(err, MODAL_EINPUT, "cannot open parameter file '%s': %s", path, strerror(errno));
     int rc = ini_parse_stream(file_reader, &c, handler, &c);
     int bad = ferror(c.f);
+    int read_errno = errno;
     fclose(c.f);
     if (bad && !c.failed)
-        return modal_error_set(err, MODAL_EIO, "error reading parameter file '%s'", path);
+        return modal_error_set(err, MODAL_EINPUT, "cannot read parameter file '%s': %s", path,
+                               strerror(read_errno));
     return finish_parse(&c, rc);
 }
 

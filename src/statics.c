@@ -90,7 +90,7 @@ static int newton(modal_model *m, statics_ws *w, double fnorm, modal_error *err)
         lapack_int info = LAPACKE_dsysv(LAPACK_COL_MAJOR, 'L', (lapack_int)n, 1, w->J,
                                         (lapack_int)n, w->ipiv, w->dq, (lapack_int)n);
         if (info != 0)
-            return modal_error_set(err, MODAL_ESINGULAR,
+            return modal_error_set(err, MODAL_EINPUT,
                                    "static equilibrium: the tangent stiffness became singular "
                                    "(a softening cubic spring collapses under gravity)");
         double step = 1.0, trial_rn = 0.0;

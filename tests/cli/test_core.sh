@@ -1,0 +1,113 @@
+#!/bin/sh
+# Command-line tests of the core: modes, static, matrices, shapes, defaults,
+# help, and every bad-input case of the parameter file and --set.
+. "$(dirname "$0")/lib.sh"
+P="$DATA/params.ini"
+
+check_ok help --help && { grep -q '^commands:' "$T/out" && ok help_lists_commands || notok help_lists_commands "no command list"; }
+check_ok version --version && { grep -Eq '^modal [0-9]+\.[0-9]+' "$T/out" && ok version_text || notok version_text "$(cat "$T/out")"; }
+check_ok help_modes help modes && { grep -q 'usage: modal' "$T/out" && ok help_modes_usage || notok help_modes_usage "no usage"; }
+check_ok modes_dash_help modes --help
+check_fails help_unknown 2 "unknown command 'nosuch'" help nosuch
+check_fails unknown_command 2 "unknown command 'frobnicate'" frobnicate
+check_fails no_args 2 "usage"
+
+# modes: text has the summary and all 39 modes
+check_ok modes_text "$P"
+n=$(grep -Ec '^ +[0-9]+ +[0-9.]+ ' "$T/out")
+[ "$n" -eq 39 ] && ok modes_text_39_rows || notok modes_text_39_rows "$n rows"
+grep -q 'body bounce' "$T/out" && grep -q 'occupant head' "$T/out" && ok modes_text_summary || notok modes_text_summary "no summary"
+
+# modes CSV: exact header, 39 rows, numbers as the validated golden file
+check_ok modes_csv modes "$P" --format csv
+[ "$(head -1 "$T/out")" = "mode,f_undamped_hz,f_damped_hz,damping_ratio,group,energy_share" ] \
+  && ok modes_csv_header || notok modes_csv_header "$(head -1 "$T/out")"
+# 1e-7 relative: other LAPACK builds may differ in the last digits of
+# near-repeated roots; the golden file itself is checked by test_modes.c
+csv_compare modes_csv_golden "$T/out" "$FIX/modes_paper.csv" 1e-7 1e-9
+cp "$T/out" "$T/modes.csv"
+
+check_ok modes_json modes "$P" --format json
+python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["ndof"]==39 and len(d["modes"])==39; assert abs(sum(d["modes"][0]["energy"].values())-1)<1e-5' "$T/out" \
+  && ok modes_json_valid || notok modes_json_valid "bad JSON"
+
+# modes to a file: same content, no temporary file left behind
+check_ok modes_file modes "$P" --format csv -o "$T/m.csv"
+cmp -s "$T/m.csv" "$T/modes.csv" && ok modes_file_same || notok modes_file_same "differs"
+ls "$T" | grep -q 'tmp\.' && notok modes_no_tmp_left "temporary file left" || ok modes_no_tmp_left
+
+# removed occupants: 32 and 25 DOF
+check_ok modes_removed_occupant modes "$P" --format csv --set seat.2.occupied=false
+[ "$(($(wc -l < "$T/out") - 1))" -eq 32 ] && ok removed_occupant_32 || notok removed_occupant_32 "$(wc -l < "$T/out")"
+check_ok modes_two_removed modes "$P" --format csv --set seat.2.occupied=false --set seat.3.occupied=0
+[ "$(($(wc -l < "$T/out") - 1))" -eq 25 ] && ok removed_two_25 || notok removed_two_25 "$(wc -l < "$T/out")"
+
+# defaults: complete, commented, and reads back to the same model
+check_ok defaults defaults -o "$T/d.ini"
+grep -q '^stiffness = 15000 .*k_as' "$T/d.ini" && ok defaults_commented || notok defaults_commented "no seat stiffness line"
+run_modal modes "$T/d.ini" --format csv
+csv_compare defaults_round_trip "$T/out" "$T/modes.csv" 0 0
+check_ok defaults_override defaults --set seat.2.stiffness=9000
+grep -q '^\[seat.2\]' "$T/out" && grep -q '^stiffness = 9000' "$T/out" && ok defaults_instance_section || notok defaults_instance_section "no [seat.2]"
+
+# static
+check_ok static_csv static "$P" --format csv
+[ "$(head -1 "$T/out")" = "name,kind,static_displacement,k_linear,k_cubic,k_eq" ] && ok static_header || notok static_header "$(head -1 "$T/out")"
+csv_compare static_golden "$T/out" "$FIX/static_paper.csv" 1e-9 1e-12
+check_ok static_cubic static "$P" --format csv --set seat.stiffness_cubic=2e6
+grep -q '^seat1,element,.*,15000,2000000,' "$T/out" && ok static_cubic_keq || notok static_cubic_keq "$(grep '^seat1,element' "$T/out")"
+check_fails static_free_body 2 "free body" static "$P" --set wheel.tyre_stiffness=0
+
+# matrices
+check_ok matrices_dir matrices "$P" -o "$T/mx"
+head -1 "$T/mx/K.mtx" | grep -q '^%%MatrixMarket matrix coordinate real symmetric' && ok matrices_mm_header || notok matrices_mm_header "$(head -1 "$T/mx/K.mtx")"
+[ -f "$T/mx/Kt.mtx" ] && [ -f "$T/mx/dofs.csv" ] && ok matrices_all_files || notok matrices_all_files "$(ls "$T/mx")"
+check_ok matrices_csv matrices "$P" --format csv --matrix M
+[ "$(($(wc -l < "$T/out") - 1))" -eq 39 ] && head -1 "$T/out" | grep -q '^dof,wheel1,' && ok matrices_csv_shape || notok matrices_csv_shape "bad CSV"
+check_fails matrices_bad_name 2 "expected M, C, K, Kt or Ct" matrices "$P" --matrix Q
+check_fails matrices_needs_output 2 "give -o DIR" matrices "$P"
+
+# shapes
+check_ok shapes shapes "$P" --modes 1-3
+head -1 "$T/out" | grep -Eq '^dof,mode1_[0-9.]+hz,mode2_[0-9.]+hz,mode3_[0-9.]+hz$' && ok shapes_header || notok shapes_header "$(head -1 "$T/out")"
+check_fails shapes_bad_range 2 "expected A-B" shapes "$P" --modes 3-1
+check_fails shapes_out_of_range 2 "has 39 modes" shapes "$P" --modes 1-40
+
+# free body: warn and report the rigid-body modes
+check_ok free_body_modes modes "$P" --format csv --set wheel.tyre_stiffness=0
+grep -q 'rigid-body' "$T/err" && ok free_body_warns || notok free_body_warns "$(cat "$T/err")"
+[ "$(grep -c '^[0-9]*,0,' "$T/out")" -eq 3 ] && ok free_body_three_rigid || notok free_body_three_rigid "$(head -4 "$T/out")"
+
+# ---- bad input: status 2, a message naming file, line and key, no output file
+printf '[seat]\nmass = 90\nstifness = 15000\n' > "$T/bad_key.ini"
+check_fails bad_key 2 "bad_key.ini:3: unknown key 'stifness' in \[seat\] \(did you mean 'stiffness'\?\)" modes "$T/bad_key.ini" -o "$T/never.csv"
+check_no_file bad_key_no_output "$T/never.csv"
+printf '[vehicle]\nspeed = 20\n[wheels]\nmass = 72\n' > "$T/bad_sec.ini"
+check_fails bad_section 2 "bad_sec.ini:3: unknown section \[wheels\] \(did you mean \[wheel\]\?\)" modes "$T/bad_sec.ini"
+printf '[body]\nmass = 1506 kg\n' > "$T/bad_num.ini"
+check_fails bad_number 2 "bad_num.ini:2: \[body\] mass = '1506 kg': expected a number" modes "$T/bad_num.ini"
+printf '[body]\nmass = inf\n' > "$T/bad_inf.ini"
+check_fails bad_infinite 2 "bad_inf.ini:2: .*expected a finite number" modes "$T/bad_inf.ini"
+printf '[body]\nmass = 0\n' > "$T/zero_mass.ini"
+check_fails zero_mass 2 "zero_mass.ini:2: body.mass = 0: expected a finite number > 0" modes "$T/zero_mass.ini"
+printf '[body]\npitch_inertia = -1\n' > "$T/neg_inertia.ini"
+check_fails negative_inertia 2 "neg_inertia.ini:2: body.pitch_inertia = -1: expected a finite number > 0" modes "$T/neg_inertia.ini"
+printf '[seat.3]\nstiffness = -15000\n' > "$T/neg_k.ini"
+check_fails negative_stiffness 2 "neg_k.ini:2: seat.3.stiffness = -15000: expected a finite number >= 0" modes "$T/neg_k.ini"
+printf '[suspension]\ndamping = -2500\n' > "$T/neg_c.ini"
+check_fails negative_damping 2 "neg_c.ini:2: suspension.damping = -2500: expected a finite number >= 0" modes "$T/neg_c.ini"
+printf '[body]\nmass 1506\n' > "$T/syntax.ini"
+check_fails syntax_error 2 "syntax.ini:2: syntax error" modes "$T/syntax.ini"
+check_fails missing_file 2 "cannot open parameter file '/nonexistent/p.ini'" modes /nonexistent/p.ini
+mkdir -p "$T/unreadable.ini"
+check_fails unreadable_file 2 "cannot read parameter file .*unreadable.ini.*directory" modes "$T/unreadable.ini"
+check_fails set_unknown 2 "--set 'seat.stifness=1': unknown parameter 'seat.stifness' \(did you mean 'seat.stiffness'\?\)" modes "$P" --set seat.stifness=1
+check_fails set_malformed 2 "expected SECTION\[.N\].KEY=VALUE" modes "$P" --set seat.stiffness
+check_fails set_negative 2 "--set 'seat.damping=-5': seat.damping = -5: expected a finite number >= 0" modes "$P" --set seat.damping=-5
+check_fails set_missing_value 2 "--set needs a value" modes "$P" --set
+check_fails bad_format 2 "--format 'xml': expected text, csv or json" modes "$P" --format xml
+check_fails unknown_option 2 "unknown option '--frobnicate'" modes "$P" --frobnicate
+check_fails two_files 2 "unexpected argument" modes "$P" "$P"
+check_fails output_dir_missing 2 "cannot write output file '/nonexistent/dir/x.csv'" modes "$P" -o /nonexistent/dir/x.csv
+printf '[seat]\nstiffness_cubic = -1e7\n' > "$T/collapse.ini"
+check_fails softening_collapse 2 "unstable|singular" modes "$T/collapse.ini"
