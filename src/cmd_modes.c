@@ -56,15 +56,20 @@ static void describe(const modal_modes *md, size_t k, char *buf, size_t size)
         snprintf(buf, size, "%s %.0f%%", modal_group_name(a), 100 * e[a]);
 }
 
+/* Fixed-width "f_d  zeta  decay rates" columns of one mode. */
 static void damped_text(const modal_modes *md, size_t k, char *buf, size_t size)
 {
-    if (md->f_hz[k] == 0.0)
-        snprintf(buf, size, "%-9s %-7s %s", "rigid", "-", "");
-    else if (md->overdamped[k])
-        snprintf(buf, size, "%-9s %-7.3f decay %.3g, %.3g 1/s", "overdamp", md->zeta[k],
-                 md->decay[2 * k], md->decay[2 * k + 1]);
-    else
-        snprintf(buf, size, "%-9.4f %-7.4f", md->f_damped_hz[k], md->zeta[k]);
+    char rates[40] = "";
+    if (md->f_hz[k] == 0.0) {
+        snprintf(buf, size, "%10s %8s %-20s", "rigid", "-", "");
+        return;
+    }
+    if (md->overdamped[k]) {
+        snprintf(rates, sizeof rates, "%.3g, %.3g", md->decay[2 * k], md->decay[2 * k + 1]);
+        snprintf(buf, size, "%10s %8.3f %-20s", "overdamped", md->zeta[k], rates);
+    } else {
+        snprintf(buf, size, "%10.4f %8.4f %-20s", md->f_damped_hz[k], md->zeta[k], rates);
+    }
 }
 
 static void summary_line(FILE *f, const modal_modes *md, const char *label, int group)
@@ -74,7 +79,9 @@ static void summary_line(FILE *f, const modal_modes *md, const char *label, int 
         return;
     char d[96];
     damped_text(md, (size_t)k, d, sizeof d);
-    fprintf(f, "  %-18s mode %2d  %8.4f Hz   %s\n", label, k + 1, md->f_hz[k], d);
+    for (size_t e = strlen(d); e > 0 && d[e - 1] == ' '; e--)
+        d[e - 1] = '\0';
+    fprintf(f, "  %-16s %4d %10.4f %s\n", label, k + 1, md->f_hz[k], d);
 }
 
 static void write_text(FILE *f, const modal_model *m, const modal_modes *md, const char *src,
@@ -83,25 +90,27 @@ static void write_text(FILE *f, const modal_model *m, const modal_modes *md, con
     fprintf(f, "modal: %s: %zu DOF, %zu modes", src, m->n, md->n);
     if (md->nrigid)
         fprintf(f, " (%d rigid-body)", md->nrigid);
-    fprintf(f, "\n\nbody, seat and head modes (lowest of each group):\n");
+    fprintf(f, "\n\nbody, seat and head modes (lowest mode of each group):\n");
+    fprintf(f, "  %-16s %4s %10s %10s %8s %s\n", "", "mode", "f_n (Hz)", "f_d (Hz)", "zeta",
+            "decay rates (1/s)");
     static const struct { const char *label; int group; } picks[] = {
         {"body bounce", MODAL_G_BOUNCE}, {"body pitch", MODAL_G_PITCH}, {"body roll", MODAL_G_ROLL},
         {"front wheel hop", MODAL_G_FRONT_WHEEL}, {"rear wheel hop", MODAL_G_REAR_WHEEL},
         {"seat", MODAL_G_SEAT}, {"occupant pelvis", MODAL_G_PELVIS}, {"occupant head", MODAL_G_HEAD}};
     for (size_t i = 0; i < sizeof picks / sizeof picks[0]; i++)
         summary_line(f, md, picks[i].label, picks[i].group);
-    fprintf(f, "\n%4s %10s %-9s %-7s %-30s %s\n", "mode", "f_n (Hz)", "f_d (Hz)", "zeta",
-            "", "kinetic energy");
+    fprintf(f, "\nall modes:\n%4s %10s %10s %8s %-20s %s\n", "mode", "f_n (Hz)", "f_d (Hz)",
+            "zeta", "decay rates (1/s)", "kinetic energy share");
     for (size_t k = 0; k < md->n; k++) {
         char d[96], e[96];
         damped_text(md, k, d, sizeof d);
         describe(md, k, e, sizeof e);
-        fprintf(f, "%4zu %10.4f %-48s %s\n", k + 1, md->f_hz[k], d, e);
+        fprintf(f, "%4zu %10.4f %s %s\n", k + 1, md->f_hz[k], d, e);
         if (!energy)
             continue;
         for (int g = 0; g < MODAL_NGROUPS; g++)
             if (md->energy[k * MODAL_NGROUPS + (size_t)g] >= 0.005)
-                fprintf(f, "%16s %-16s %6.2f%%\n", "", modal_group_name(g),
+                fprintf(f, "%56s %-16s %6.2f%%\n", "", modal_group_name(g),
                         100 * md->energy[k * MODAL_NGROUPS + (size_t)g]);
     }
 }
