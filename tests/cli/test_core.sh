@@ -111,3 +111,7 @@ check_fails two_files 2 "unexpected argument" modes "$P" "$P"
 check_fails output_dir_missing 2 "cannot write output file '/nonexistent/dir/x.csv'" modes "$P" -o /nonexistent/dir/x.csv
 printf '[seat]\nstiffness_cubic = -1e7\n' > "$T/collapse.ini"
 check_fails softening_collapse 2 "unstable|singular" modes "$T/collapse.ini"
+
+# the shipped parameter file is exactly the paper's vehicle as `modal defaults` writes it
+run_modal defaults
+cmp -s "$T/out" "$DATA/params.ini" && ok params_ini_is_paper || notok params_ini_is_paper "data/params.ini differs from modal defaults"
