@@ -73,7 +73,7 @@ typedef struct modal_comfort_result {
     int band_lo, band_hi;/* comfort bands of aw (modal_comfort_bands) */
 } modal_comfort_result;
 
-typedef struct modal_comfort_ws modal_comfort_ws; /* opaque */
+typedef struct modal_comfort_ws modal_comfort_ws; /* opaque; one per thread */
 
 /* Workspace for models of up to n DOFs, up to nloc locations, with the
  * options copied in (grid and |W|^2 are tabulated here, once).  NULL on bad

@@ -22,8 +22,8 @@
  *                     with D(w) = diag(e^{-i w tau_r}) and P the wheel-to-
  *                     input map.  The mode-input projections of K_t and C_t
  *                     are precomputed per call (wheels with equal delay are
- *                     summed), then each frequency costs one complex division
- *                     per mode and input and a product (nout x 2n) x (2n x
+ *                     summed), then each frequency costs one complex reciprocal
+ *                     per mode and a product (nout x 2n) x (2n x
  *                     frequencies) done by cblas_zgemm in blocks.  Exact for
  *                     any delay (no Pade), no transfer-function polynomials.
  *   modal_frf_direct  the reference: per frequency, LAPACKE_zgesv of
@@ -35,6 +35,8 @@
  * Workspaces are sized once (DOFs n, outputs nout) and reused: the
  * evaluation functions never allocate.  A workspace made for (n, nout)
  * serves any model with at most n DOFs and any call with at most nout outputs.
+ * The functions keep no state outside the workspace: one workspace per
+ * thread makes them safe to run in parallel.
  */
 #ifndef MODAL_FRF_H
 #define MODAL_FRF_H
@@ -119,6 +121,29 @@ int modal_frf_modal(const modal_model *m, const modal_modes *md, const modal_frf
  * MODAL_ESINGULAR if the dynamic stiffness is singular at some frequency. */
 int modal_frf_direct(const modal_model *m, const modal_frf_spec *spec, const double *f_hz,
                      size_t nf, double complex *H, modal_frf_ws *ws, modal_error *err);
+
+/* ---- named outputs ------------------------------------------------------- */
+
+#define MODAL_FRF_NAME_MAX 48
+
+/* One requested output: the response of DOF `dof` per unit road input, or
+ * with ref >= 0 the ratio of two responses, dof over ref (seat_to_headN:
+ * head over seat, the seat-to-head transmissibility). */
+typedef struct modal_frf_output {
+    char name[MODAL_FRF_NAME_MAX];
+    int dof;
+    int ref;                     /* -1, or the DOF in the denominator */
+} modal_frf_output;
+
+/* Resolve a comma-separated list of output names: any DOF name, the aliases
+ * seatN / headN (modal_model_output_index), seat_to_headN; "all" alone gives
+ * every DOF in model order; NULL or "" gives the named outputs
+ * (modal_model_named_outputs: seat1..4, head1..4, body_bounce, pitch, roll).
+ * Writes up to cap outputs and their count to *nout.  MODAL_EINPUT with a
+ * message "--outputs: unknown output 'x' (...)" naming the bad entry, an
+ * empty entry or a head/seat of an empty seat; also if cap is too small. */
+int modal_frf_parse_outputs(const modal_model *m, const char *list, modal_frf_output *out,
+                            size_t cap, size_t *nout, modal_error *err);
 
 /* Seat-to-head (or any a-over-b) transmissibility from two output columns of
  * H (same layout): R[k * ninputs + t] = H[.. oa ..] / H[.. ob ..] per input.

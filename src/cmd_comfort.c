@@ -1,12 +1,430 @@
-/* cmd_comfort.c - placeholder until the issue for `modal comfort` lands. */
+/* cmd_comfort.c - `modal comfort`: ISO 2631-1 weighted RMS acceleration at
+ * every seat and head on an ISO 8608 road, with the Annex C comfort labels,
+ * at one speed or against speed. */
+#include <ctype.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
 #include "cli.h"
 #include "cmds.h"
+#include "modal_comfort.h"
+#include "modal_frf.h"
+#include "modal_iso2631.h"
+#include "modal_iso8608.h"
 
-const char cmd_comfort_usage[] = "usage: modal comfort params.ini [options]\n(not built yet)\n";
+const char cmd_comfort_usage[] =
+    "usage: modal comfort params.ini [--road A..H | --road-gd G [--road-w W]]\n"
+    "                     [--speed V | --speeds FROM:TO:N] [--road-case same|independent]\n"
+    "                     [--weighting Wk|Wd|Wf|Wc|We|Wj|none] [--outputs LIST]\n"
+    "                     [--fmin F] [--fmax F] [--points N]\n"
+    "                     [--format text|csv|json] [-o FILE] [--set K=V]...\n"
+    "\n"
+    "Ride comfort by ISO 2631-1: a_w^2 = integral of |W(f)|^2 |H_a(f)|^2 G(f) df over\n"
+    "0.5-80 Hz, where H_a is the acceleration response per road displacement (modal\n"
+    "superposition, rear wheels delayed exactly by (d1+d2)/v) and G the ISO 8608\n"
+    "temporal road PSD at speed v.  Also the unweighted RMS over the same band and the\n"
+    "comfort reaction of ISO 2631-1 Annex C (overlapping bands given as both).\n"
+    "\n"
+    "  --road C          ISO 8608 class A..H: Gd(0.1 cycles/m) = 16e-6 * 4^k m^3, w = 2\n"
+    "                    (default C)\n"
+    "  --road-gd G       custom Gd(n0) in m^3 at n0 = 0.1 cycles/m; --road-w W the\n"
+    "                    waviness (default 2)\n"
+    "  --speed V         m/s (default vehicle.speed); --speeds FROM:TO:N gives N speeds\n"
+    "                    evenly from FROM to TO (comfort against speed)\n"
+    "  --road-case C     same (one profile under both tracks, default) or independent\n"
+    "                    (uncorrelated left/right tracks: their PSDs add)\n"
+    "  --weighting W     ISO 2631-1 weighting for every location (default Wk, vertical\n"
+    "                    at the seat surface); none: unweighted\n"
+    "  --outputs LIST    locations (default seat1..4 and head1..4 of occupied seats)\n"
+    "  --fmin, --fmax    integration band in Hz (default 0.5, 80)\n"
+    "  --points N        log-grid points of the Simpson rule, odd (default 1025)\n"
+    "CSV header: location,aw_rms,rms,comfort (speed,location,aw_rms,rms,comfort with\n"
+    "--speeds); a_w and rms in m/s^2.\n";
+
+typedef struct comfort_cli {
+    const char *road_class;  /* NULL if --road-gd */
+    double gd0, waviness;
+    int gd_given, w_given;
+    double v0, v1;           /* speeds */
+    int nspeed, speed_given, speeds_given;
+    const char *outputs;
+    modal_comfort_opts o;
+    int points;
+} comfort_cli;
+
+static const char *opt_value(int argc, char **argv, int *i, const char *opt, int *bad)
+{
+    const char *a = argv[*i];
+    size_t len = strlen(opt);
+    if (strncmp(a, opt, len) != 0)
+        return NULL;
+    if (a[len] == '=') {
+        (*i)++;
+        return a + len + 1;
+    }
+    if (a[len] != '\0')
+        return NULL;
+    if (*i + 1 >= argc) {
+        cli_usage_error("%s needs a value", opt);
+        *bad = 1;
+        return NULL;
+    }
+    *i += 2;
+    return argv[*i - 1];
+}
+
+/* "FROM:TO:N" with 0 < FROM <= TO, N >= 1 (N == 1 needs FROM == TO). */
+static int parse_speeds(const char *v, comfort_cli *o)
+{
+    char *end;
+    double a = strtod(v, &end);
+    if (end == v || *end != ':')
+        goto bad;
+    const char *p = end + 1;
+    double b = strtod(p, &end);
+    if (end == p || *end != ':')
+        goto bad;
+    p = end + 1;
+    long n = strtol(p, &end, 10);
+    if (end == p || *end != '\0' || !isfinite(a) || !isfinite(b) || n < 1 || n > 100000)
+        goto bad;
+    if (a <= 0.0 || b < a || (n == 1 && b != a))
+        return cli_usage_error("--speeds '%s': expected 0 < FROM <= TO (m/s) and N >= 2 "
+                               "unless FROM = TO", v);
+    o->v0 = a;
+    o->v1 = b;
+    o->nspeed = (int)n;
+    o->speeds_given = 1;
+    return 0;
+bad:
+    return cli_usage_error("--speeds '%s': expected FROM:TO:N, e.g. 5:40:8", v);
+}
+
+static int speed_option(comfort_cli *o, const char *opt, const char *v)
+{
+    if (strcmp(opt, "--speeds") == 0)
+        return parse_speeds(v, o) ? -2 : 1;
+    if (cli_parse_double("--speed", v, &o->v0))
+        return -2;
+    if (o->v0 <= 0.0) {
+        cli_usage_error("--speed '%s': expected a speed > 0 m/s", v);
+        return -2;
+    }
+    o->speed_given = 1;
+    return 1;
+}
+
+static int road_option(comfort_cli *o, const char *opt, const char *v)
+{
+    if (strcmp(opt, "--road") == 0) {
+        if (modal_iso8608_class_gd(v) < 0.0) {
+            cli_usage_error("--road '%s': unknown ISO 8608 road class (expected A..H)", v);
+            return -2;
+        }
+        o->road_class = v;
+        return 1;
+    }
+    double *dst = strcmp(opt, "--road-gd") == 0 ? &o->gd0 : &o->waviness;
+    if (cli_parse_double(opt, v, dst))
+        return -2;
+    if (dst == &o->gd0 && o->gd0 <= 0.0) {
+        cli_usage_error("--road-gd '%s': expected Gd(n0) > 0 m^3", v);
+        return -2;
+    }
+    *(dst == &o->gd0 ? &o->gd_given : &o->w_given) = 1;
+    return 1;
+}
+
+static int band_option(comfort_cli *o, const char *opt, const char *v)
+{
+    if (strcmp(opt, "--points") == 0)
+        return cli_parse_int(opt, v, &o->points) ? -2 : 1;
+    if (strcmp(opt, "--weighting") == 0) {
+        if (strcmp(v, "none") == 0) {
+            o->o.weighting = -1;
+        } else if ((o->o.weighting = modal_weighting_lookup(v)) < 0) {
+            cli_usage_error("--weighting '%s': expected Wk, Wd, Wf, Wc, We, Wj or none", v);
+            return -2;
+        }
+        return 1;
+    }
+    if (strcmp(opt, "--road-case") == 0) {
+        if ((o->o.road_case = modal_road_case_lookup(v)) < 0) {
+            cli_usage_error("--road-case '%s': expected same or independent", v);
+            return -2;
+        }
+        return 1;
+    }
+    return cli_parse_double(opt, v, strcmp(opt, "--fmin") == 0 ? &o->o.fmin : &o->o.fmax) ? -2
+                                                                                           : 1;
+}
+
+static int comfort_option(void *ctx, int argc, char **argv, int *i)
+{
+    static const char *const opts[] = {"--road-gd", "--road-w", "--road-case", "--road",
+                                       "--speeds", "--speed", "--weighting", "--outputs",
+                                       "--fmin", "--fmax", "--points"};
+    comfort_cli *o = ctx;
+    for (size_t k = 0; k < sizeof opts / sizeof opts[0]; k++) {
+        int bad = 0;
+        const char *v = opt_value(argc, argv, i, opts[k], &bad);
+        if (bad)
+            return -2;
+        if (!v)
+            continue;
+        const char *opt = opts[k];
+        if (strcmp(opt, "--outputs") == 0) {
+            o->outputs = v;
+            return 1;
+        }
+        if (strncmp(opt, "--speed", 7) == 0)
+            return speed_option(o, opt, v);
+        if (strcmp(opt, "--road-case") != 0 && strncmp(opt, "--road", 6) == 0)
+            return road_option(o, opt, v);
+        return band_option(o, opt, v);
+    }
+    return 0;
+}
+
+/* ---- computation ---------------------------------------------------------- */
+
+typedef struct comfort_run {
+    modal_frf_output *loc;
+    int *dof;
+    size_t nloc, nspeed;
+    double *speed;
+    modal_comfort_result *res; /* nspeed x nloc */
+    double gd0, waviness;
+} comfort_run;
+
+static void run_free(comfort_run *r)
+{
+    free(r->loc);
+    free(r->dof);
+    free(r->speed);
+    free(r->res);
+}
+
+static int resolve_locations(const modal_model *m, const char *list, comfort_run *r,
+                             modal_error *err)
+{
+    size_t cap = m->n + 3 * MODAL_NSEATS + 3;
+    for (const char *p = list; p && *p; p++)
+        cap += *p == ',';
+    r->loc = malloc(cap * sizeof *r->loc);
+    r->dof = malloc(cap * sizeof *r->dof);
+    if (!r->loc || !r->dof)
+        return modal_error_set(err, MODAL_ENOMEM, "out of memory");
+    if (list && !list[0])
+        return modal_error_set(err, MODAL_EINPUT, "--outputs: empty list");
+    int st = modal_frf_parse_outputs(m, list, r->loc, cap, &r->nloc, err);
+    if (st != MODAL_OK)
+        return st;
+    if (!list) { /* default: the occupants' seats and heads, not the body */
+        size_t k = 0;
+        for (size_t i = 0; i < r->nloc; i++)
+            if (strncmp(r->loc[i].name, "seat", 4) == 0 || strncmp(r->loc[i].name, "head", 4) == 0)
+                r->loc[k++] = r->loc[i];
+        r->nloc = k;
+    }
+    for (size_t i = 0; i < r->nloc; i++) {
+        if (r->loc[i].ref >= 0)
+            return modal_error_set(err, MODAL_EINPUT,
+                                   "--outputs: '%s' is a ratio, not a location for comfort",
+                                   r->loc[i].name);
+        r->dof[i] = r->loc[i].dof;
+    }
+    if (r->nloc == 0)
+        return modal_error_set(err, MODAL_EINPUT, "comfort: no location to evaluate");
+    return MODAL_OK;
+}
+
+static int compute(const modal_model *m, const modal_modes *md, comfort_cli *o, comfort_run *r,
+                   modal_error *err)
+{
+    int st = resolve_locations(m, o->outputs, r, err);
+    if (st != MODAL_OK)
+        return st;
+    o->o.points = (size_t)o->points;
+    st = modal_comfort_opts_check(&o->o, err);
+    if (st != MODAL_OK)
+        return st;
+    r->nspeed = o->speeds_given ? (size_t)o->nspeed : 1;
+    r->speed = malloc(r->nspeed * sizeof *r->speed);
+    r->res = malloc(r->nspeed * r->nloc * sizeof *r->res);
+    modal_comfort_ws *ws = modal_comfort_ws_create(m->n, r->nloc, &o->o);
+    if (!r->speed || !r->res || !ws) {
+        modal_comfort_ws_destroy(ws);
+        return modal_error_set(err, MODAL_ENOMEM, "out of memory");
+    }
+    double v0 = o->speed_given || o->speeds_given ? o->v0 : m->speed;
+    for (size_t s = 0; s < r->nspeed; s++)
+        r->speed[s] = r->nspeed == 1 ? v0
+                                     : v0 + (o->v1 - v0) * (double)s / (double)(r->nspeed - 1);
+    r->gd0 = o->gd_given ? o->gd0 : modal_iso8608_class_gd(o->road_class ? o->road_class : "C");
+    r->waviness = o->w_given ? o->waviness : 2.0;
+    for (size_t s = 0; s < r->nspeed && st == MODAL_OK; s++) {
+        st = modal_comfort_evaluate(m, md, r->dof, r->nloc, r->gd0, r->waviness, r->speed[s],
+                                    r->res + s * r->nloc, ws, err);
+        cli_progress("comfort", s + 1, r->nspeed);
+    }
+    modal_comfort_ws_destroy(ws);
+    return st;
+}
+
+/* ---- writers ---------------------------------------------------------------- */
+
+static void road_text(FILE *f, const comfort_cli *o, const comfort_run *r)
+{
+    if (o->gd_given)
+        fprintf(f, "road: custom, Gd(n0) = %.4g m^3 at n0 = 0.1 cycles/m, w = %g", r->gd0,
+                r->waviness);
+    else
+        fprintf(f, "road: ISO 8608 class %c, Gd(n0) = %.4g m^3 at n0 = 0.1 cycles/m, w = %g",
+                o->road_class ? toupper((unsigned char)o->road_class[0]) : 'C', r->gd0, r->waviness);
+}
+
+static const char *weighting_name(int w)
+{
+    const modal_weighting_def *d = modal_weighting_get(w);
+    return d ? d->name : "none";
+}
+
+static void write_text(FILE *f, const modal_model *m, const comfort_cli *o, const comfort_run *r,
+                       const char *src)
+{
+    char label[96];
+    fprintf(f, "modal comfort: %s, %zu DOF\n", src, m->n);
+    road_text(f, o, r);
+    fprintf(f, "; %s\n", o->o.road_case == MODAL_ROAD_SAME
+                             ? "same profile under both tracks"
+                             : "independent left and right tracks");
+    fprintf(f, "ISO 2631-1: weighting %s, band %g-%g Hz; a_w and rms in m/s^2\n",
+            weighting_name(o->o.weighting), o->o.fmin, o->o.fmax);
+    if (r->nspeed == 1) {
+        fprintf(f, "speed: %g m/s (rear wheels delayed %.4g s)\n\n", r->speed[0],
+                m->wheelbase / r->speed[0]);
+        fprintf(f, "%-14s %10s %10s %10s  %s\n", "location", "a_w", "rms", "peak (Hz)",
+                "comfort (ISO 2631-1 Annex C)");
+        for (size_t l = 0; l < r->nloc; l++)
+            fprintf(f, "%-14s %10.4f %10.4f %10.3f  %s\n", r->loc[l].name, r->res[l].aw,
+                    r->res[l].rms, r->res[l].f_peak,
+                    modal_comfort_label(r->res[l].aw, label, sizeof label));
+        return;
+    }
+    fprintf(f, "\na_w (m/s^2) against speed:\n%10s", "speed m/s");
+    for (size_t l = 0; l < r->nloc; l++)
+        fprintf(f, " %9s", r->loc[l].name);
+    fprintf(f, "  %s\n", "worst location: comfort");
+    for (size_t s = 0; s < r->nspeed; s++) {
+        const modal_comfort_result *row = r->res + s * r->nloc;
+        size_t worst = 0;
+        fprintf(f, "%10.3g", r->speed[s]);
+        for (size_t l = 0; l < r->nloc; l++) {
+            fprintf(f, " %9.4f", row[l].aw);
+            if (row[l].aw > row[worst].aw * (1.0 + 1e-9)) /* ties: the first */
+                worst = l;
+        }
+        fprintf(f, "  %s: %s\n", r->loc[worst].name,
+                modal_comfort_label(row[worst].aw, label, sizeof label));
+    }
+}
+
+static void write_csv(FILE *f, const comfort_run *r)
+{
+    char label[96];
+    int multi = r->nspeed > 1;
+    fprintf(f, "%slocation,aw_rms,rms,comfort\n", multi ? "speed," : "");
+    for (size_t s = 0; s < r->nspeed; s++)
+        for (size_t l = 0; l < r->nloc; l++) {
+            const modal_comfort_result *x = r->res + s * r->nloc + l;
+            if (multi)
+                fprintf(f, "%.10g,", r->speed[s]);
+            fprintf(f, "%s,%.10g,%.10g,%s\n", r->loc[l].name, x->aw, x->rms,
+                    modal_comfort_label(x->aw, label, sizeof label));
+        }
+}
+
+static void json_str(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; *s; s++)
+        fprintf(f, (*s == '"' || *s == '\\') ? "\\%c" : "%c", *s);
+    fputc('"', f);
+}
+
+static void write_json(FILE *f, const comfort_cli *o, const comfort_run *r, const char *src)
+{
+    char label[96];
+    fprintf(f, "{\"source\": ");
+    json_str(f, src);
+    fprintf(f, ", \"road\": {\"class\": ");
+    if (o->gd_given)
+        fputs("null", f);
+    else
+        fprintf(f, "\"%c\"", o->road_class ? toupper((unsigned char)o->road_class[0]) : 'C');
+    fprintf(f, ", \"gd0_m3\": %.10g, \"n0_cycles_per_m\": %g, \"waviness\": %.10g},\n", r->gd0,
+            MODAL_ISO8608_N0, r->waviness);
+    fprintf(f, " \"road_case\": \"%s\", \"weighting\": \"%s\", \"band_hz\": [%g, %g],\n",
+            modal_road_case_name(o->o.road_case), weighting_name(o->o.weighting), o->o.fmin,
+            o->o.fmax);
+    fprintf(f, " \"results\": [");
+    for (size_t s = 0; s < r->nspeed; s++) {
+        fprintf(f, "%s\n  {\"speed\": %.10g, \"locations\": [", s ? "," : "", r->speed[s]);
+        for (size_t l = 0; l < r->nloc; l++) {
+            const modal_comfort_result *x = r->res + s * r->nloc + l;
+            fprintf(f, "%s\n    {\"location\": \"%s\", \"aw_rms\": %.10g, \"rms\": %.10g, "
+                       "\"f_peak_hz\": %.10g, \"comfort\": ",
+                    l ? "," : "", r->loc[l].name, x->aw, x->rms, x->f_peak);
+            json_str(f, modal_comfort_label(x->aw, label, sizeof label));
+            fputc('}', f);
+        }
+        fputs("]}", f);
+    }
+    fputs("\n]}\n", f);
+}
 
 int cmd_comfort(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
-    return cli_usage_error("'comfort' is not built yet");
+    cli_common c;
+    comfort_cli o = {0};
+    comfort_run r = {0};
+    modal_model *m = NULL;
+    modal_modes *md = NULL;
+    cli_output out = {0};
+    modal_error err;
+    modal_error_clear(&err);
+    modal_comfort_opts_default(&o.o);
+    o.points = (int)o.o.points;
+    int rc = cli_parse(&c, argc, argv, cmd_comfort_usage, comfort_option, &o);
+    if (rc == 0 && o.road_class && o.gd_given)
+        rc = cli_usage_error("--road and --road-gd: give one road, not both");
+    if (rc == 0 && o.speed_given && o.speeds_given)
+        rc = cli_usage_error("--speed and --speeds: give one, not both");
+    if (rc == 0)
+        rc = cli_build(&c, &m, &md);
+    if (rc == 0) {
+        int st = compute(m, md, &o, &r, &err);
+        if (st != MODAL_OK)
+            rc = cli_fail(&err, st);
+    }
+    if (rc == 0)
+        rc = cli_output_open(&out, c.output);
+    if (rc == 0) {
+        const char *src = modal_params_source(c.params);
+        if (c.format == CLI_CSV)
+            write_csv(out.f, &r);
+        else if (c.format == CLI_JSON)
+            write_json(out.f, &o, &r, src);
+        else
+            write_text(out.f, m, &o, &r, src);
+        rc = cli_output_commit(&out);
+    }
+    run_free(&r);
+    modal_modes_destroy(md);
+    modal_model_destroy(m);
+    cli_common_free(&c);
+    return rc;
 }

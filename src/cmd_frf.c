@@ -1,12 +1,358 @@
-/* cmd_frf.c - placeholder until the issue for `modal frf` lands. */
+/* cmd_frf.c - `modal frf`: transmissibility road -> seats, heads, body and
+ * any DOF, by modal superposition (default) or the direct complex solve. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
 #include "cli.h"
 #include "cmds.h"
+#include "modal_frf.h"
 
-const char cmd_frf_usage[] = "usage: modal frf params.ini [options]\n(not built yet)\n";
+const char cmd_frf_usage[] =
+    "usage: modal frf params.ini [--outputs LIST|all] [--fmin F] [--fmax F] [--points N]\n"
+    "                 [--spacing log|lin|third-octave] [--road-case same|independent]\n"
+    "                 [--speed V] [--method modal|direct] [--quantity disp|vel|acc]\n"
+    "                 [--format csv|text|json] [-o FILE] [--set K=V]...\n"
+    "\n"
+    "Frequency response of the model to road displacement: magnitude = output\n"
+    "displacement per road displacement (= acceleration per road acceleration),\n"
+    "pitch and roll in rad/m, phase in degrees.  Rear wheels see the road delayed\n"
+    "by (d1+d2)/v, applied exactly as e^(-i w tau).\n"
+    "\n"
+    "  --outputs LIST   comma-separated: seat1..4, head1..4, body_bounce, pitch, roll,\n"
+    "                   any DOF name (wheel2, p3_thorax), seat_to_head1..4 (head over\n"
+    "                   seat), or `all` (every DOF).  Default: seat1..4, head1..4,\n"
+    "                   body_bounce, pitch, roll.\n"
+    "  --fmin, --fmax   frequency range in Hz (default 0.1, 100)\n"
+    "  --points N       number of frequencies for log/lin spacing (default 500)\n"
+    "  --spacing S      log (default), lin, or third-octave: the band centres\n"
+    "                   10^(x/10) Hz inside [fmin, fmax]\n"
+    "  --road-case C    same: one profile under both tracks (default); independent:\n"
+    "                   uncorrelated left/right tracks, columns <name>_left_* and\n"
+    "                   <name>_right_* per track\n"
+    "  --speed V        vehicle speed in m/s for the rear-wheel delay (default\n"
+    "                   vehicle.speed)\n"
+    "  --method M       modal (damped complex modes, default) or direct (one complex\n"
+    "                   solve per frequency, the reference)\n"
+    "  --quantity Q     disp: displacement per road displacement, the transmissibility\n"
+    "                   (default); vel, acc: velocity (m/s per m) or acceleration\n"
+    "                   (m/s^2 per m) per road displacement.  A seat_to_head ratio is\n"
+    "                   the same for every quantity.\n"
+    "CSV header: frequency_hz,<name>_mag,<name>_phase_deg,...\n";
+
+enum { METHOD_MODAL = 0, METHOD_DIRECT = 1 };
+
+typedef struct frf_opts {
+    const char *outputs;
+    double fmin, fmax, speed;
+    int points, spacing, road_case, method, speed_given, deriv;
+} frf_opts;
+
+/* Value of option argv[*i] ("--opt V" or "--opt=V"); NULL if it is not opt. */
+static const char *opt_value(int argc, char **argv, int *i, const char *opt, int *bad)
+{
+    const char *a = argv[*i];
+    size_t len = strlen(opt);
+    if (strncmp(a, opt, len) != 0)
+        return NULL;
+    if (a[len] == '=') {
+        (*i)++;
+        return a + len + 1;
+    }
+    if (a[len] != '\0')
+        return NULL;
+    if (*i + 1 >= argc) {
+        cli_usage_error("%s needs a value", opt);
+        *bad = 1;
+        return NULL;
+    }
+    *i += 2;
+    return argv[*i - 1];
+}
+
+/* One option with its value v; 1 if taken, -2 after a message. */
+static int frf_set(frf_opts *o, const char *opt, const char *v)
+{
+    if (strcmp(opt, "--outputs") == 0) {
+        o->outputs = v;
+    } else if (strcmp(opt, "--fmin") == 0 || strcmp(opt, "--fmax") == 0) {
+        if (cli_parse_double(opt, v, strcmp(opt, "--fmin") == 0 ? &o->fmin : &o->fmax))
+            return -2;
+    } else if (strcmp(opt, "--points") == 0) {
+        if (cli_parse_int(opt, v, &o->points))
+            return -2;
+    } else if (strcmp(opt, "--speed") == 0) {
+        if (cli_parse_double(opt, v, &o->speed))
+            return -2;
+        if (o->speed <= 0.0) {
+            cli_usage_error("--speed '%s': expected a speed > 0 m/s", v);
+            return -2;
+        }
+        o->speed_given = 1;
+    } else if (strcmp(opt, "--spacing") == 0) {
+        if ((o->spacing = modal_frf_spacing_lookup(v)) < 0) {
+            cli_usage_error("--spacing '%s': expected log, lin or third-octave", v);
+            return -2;
+        }
+    } else if (strcmp(opt, "--road-case") == 0) {
+        if ((o->road_case = modal_road_case_lookup(v)) < 0) {
+            cli_usage_error("--road-case '%s': expected same or independent", v);
+            return -2;
+        }
+    } else if (strcmp(opt, "--quantity") == 0) {
+        static const char *const q[3] = {"disp", "vel", "acc"};
+        o->deriv = -1;
+        for (int d = 0; d < 3; d++)
+            if (strcmp(v, q[d]) == 0)
+                o->deriv = d;
+        if (o->deriv < 0) {
+            cli_usage_error("--quantity '%s': expected disp, vel or acc", v);
+            return -2;
+        }
+    } else if (strcmp(v, "modal") == 0 || strcmp(v, "direct") == 0) { /* --method */
+        o->method = strcmp(v, "modal") == 0 ? METHOD_MODAL : METHOD_DIRECT;
+    } else {
+        cli_usage_error("--method '%s': expected modal or direct", v);
+        return -2;
+    }
+    return 1;
+}
+
+static int frf_option(void *ctx, int argc, char **argv, int *i)
+{
+    static const char *const opts[] = {"--outputs", "--fmin", "--fmax", "--points",
+                                       "--speed", "--spacing", "--road-case", "--method",
+                                       "--quantity"};
+    for (size_t k = 0; k < sizeof opts / sizeof opts[0]; k++) {
+        int bad = 0;
+        const char *v = opt_value(argc, argv, i, opts[k], &bad);
+        if (bad)
+            return -2;
+        if (v)
+            return frf_set(ctx, opts[k], v);
+    }
+    return 0;
+}
+
+/* Everything computed, ready to write. */
+typedef struct frf_result {
+    modal_frf_output *out;
+    size_t nout, nf, ninp, ndof;
+    double *f;
+    int *dofs;            /* ndof responses computed: every output's dof, then refs */
+    size_t *ia, *ib;      /* nout: column of an output's dof and of its ref */
+    double complex *H;    /* nf x ndof x ninp */
+} frf_result;
+
+static void result_free(frf_result *r)
+{
+    free(r->out);
+    free(r->f);
+    free(r->dofs);
+    free(r->ia);
+    free(r->ib);
+    free(r->H);
+}
+
+/* Output o at frequency k, input t: a response, or the ratio of two. */
+static double complex value(const frf_result *r, size_t k, size_t o, size_t t)
+{
+    double complex a = r->H[(k * r->ndof + r->ia[o]) * r->ninp + t];
+    if (r->out[o].ref < 0)
+        return a;
+    double complex b = r->H[(k * r->ndof + r->ib[o]) * r->ninp + t];
+    return b == 0.0 ? NAN : a / b;
+}
+
+/* The responses to compute: each output's DOF, and the denominators of the
+ * ratio outputs after them. */
+static int response_columns(frf_result *r)
+{
+    r->dofs = malloc(2 * r->nout * sizeof *r->dofs);
+    r->ia = malloc(r->nout * sizeof *r->ia);
+    r->ib = malloc(r->nout * sizeof *r->ib);
+    if (!r->dofs || !r->ia || !r->ib)
+        return MODAL_ENOMEM;
+    r->ndof = 0;
+    for (size_t o = 0; o < r->nout; o++) {
+        r->ia[o] = r->ndof;
+        r->dofs[r->ndof++] = r->out[o].dof;
+    }
+    for (size_t o = 0; o < r->nout; o++) {
+        r->ib[o] = r->ndof;
+        if (r->out[o].ref >= 0)
+            r->dofs[r->ndof++] = r->out[o].ref;
+    }
+    return MODAL_OK;
+}
+
+static double phase_deg(double complex h)
+{
+    return atan2(cimag(h), creal(h)) * (180.0 / M_PI);
+}
+
+static const char *track_suffix(const frf_result *r, size_t t)
+{
+    if (r->ninp == 1)
+        return "";
+    return t == 0 ? "_left" : "_right";
+}
+
+/* Column header of output o, input t, field 0 (mag) or 1 (phase). */
+static void column_name(const frf_result *r, size_t o, size_t t, int field, char *buf, size_t cap)
+{
+    snprintf(buf, cap, "%s%s_%s", r->out[o].name, track_suffix(r, t), field ? "phase_deg" : "mag");
+}
+
+/* CSV, or (text) the same columns aligned under their headers. */
+static void write_table(FILE *f, const frf_result *r, int csv)
+{
+    char name[MODAL_FRF_NAME_MAX + 32];
+    fputs(csv ? "frequency_hz" : "  frequency_hz", f);
+    for (size_t o = 0; o < r->nout; o++)
+        for (size_t t = 0; t < r->ninp; t++)
+            for (int fld = 0; fld < 2; fld++) {
+                column_name(r, o, t, fld, name, sizeof name);
+                fprintf(f, csv ? ",%s" : " %14s", name);
+            }
+    fputc('\n', f);
+    for (size_t k = 0; k < r->nf; k++) {
+        fprintf(f, csv ? "%.10g" : "%14.6g", r->f[k]);
+        for (size_t o = 0; o < r->nout; o++)
+            for (size_t t = 0; t < r->ninp; t++) {
+                double complex h = value(r, k, o, t);
+                for (int fld = 0; fld < 2; fld++) {
+                    column_name(r, o, t, fld, name, sizeof name);
+                    int w = (int)strlen(name) > 14 ? (int)strlen(name) : 14;
+                    double v = fld ? phase_deg(h) : cabs(h);
+                    if (csv)
+                        fprintf(f, ",%.10g", v);
+                    else
+                        fprintf(f, fld ? " %*.2f" : " %*.6g", w, v);
+                }
+            }
+        fputc('\n', f);
+    }
+}
+
+static void json_num(FILE *f, double v)
+{
+    if (isfinite(v))
+        fprintf(f, "%.10g", v);
+    else
+        fputs("null", f);
+}
+
+static void write_json(FILE *f, const frf_result *r, const char *src, int road_case, double speed)
+{
+    fprintf(f, "{\"source\": \"");
+    for (const char *s = src; *s; s++)
+        fprintf(f, (*s == '"' || *s == '\\') ? "\\%c" : "%c", *s);
+    fprintf(f, "\", \"road_case\": \"%s\", \"speed\": ", modal_road_case_name(road_case));
+    json_num(f, speed);
+    fprintf(f, ",\n \"frequency_hz\": [");
+    for (size_t k = 0; k < r->nf; k++) {
+        fputs(k ? ", " : "", f);
+        json_num(f, r->f[k]);
+    }
+    fprintf(f, "],\n \"outputs\": [");
+    for (size_t o = 0; o < r->nout; o++)
+        for (size_t t = 0; t < r->ninp; t++) {
+            fprintf(f, "%s\n  {\"name\": \"%s\", \"track\": \"%s\", \"mag\": [",
+                    o + t ? "," : "", r->out[o].name,
+                    r->ninp == 1 ? "both" : (t == 0 ? "left" : "right"));
+            for (size_t k = 0; k < r->nf; k++) {
+                fputs(k ? ", " : "", f);
+                json_num(f, cabs(value(r, k, o, t)));
+            }
+            fprintf(f, "], \"phase_deg\": [");
+            for (size_t k = 0; k < r->nf; k++) {
+                fputs(k ? ", " : "", f);
+                json_num(f, phase_deg(value(r, k, o, t)));
+            }
+            fputs("]}", f);
+        }
+    fputs("\n]}\n", f);
+}
+
+/* Resolve outputs, grid and responses. */
+static int compute(const modal_model *m, const modal_modes *md, const frf_opts *o,
+                   frf_result *r, modal_error *err)
+{
+    size_t cap = m->n + 3 * MODAL_NSEATS + 3;
+    const char *list = o->outputs;
+    if (list && !list[0])
+        return modal_error_set(err, MODAL_EINPUT, "--outputs: empty list");
+    /* Each entry of a list is one output at most; "all" gives m->n. */
+    for (const char *p = list; p && *p; p++)
+        cap += *p == ',';
+    r->out = malloc(cap * sizeof *r->out);
+    if (!r->out)
+        return modal_error_set(err, MODAL_ENOMEM, "out of memory");
+    int st = modal_frf_parse_outputs(m, list, r->out, cap, &r->nout, err);
+    if (st != MODAL_OK)
+        return st;
+    size_t count = modal_frf_grid_size(o->spacing, o->fmin, o->fmax, (size_t)o->points);
+    r->f = malloc((count ? count : 1) * sizeof *r->f);
+    if (!r->f)
+        return modal_error_set(err, MODAL_ENOMEM, "out of memory");
+    st = modal_frf_grid(o->spacing, o->fmin, o->fmax, (size_t)o->points, r->f, count, &r->nf, err);
+    if (st != MODAL_OK)
+        return st;
+    r->ninp = modal_frf_ninputs(o->road_case);
+    if (response_columns(r) != MODAL_OK)
+        return modal_error_set(err, MODAL_ENOMEM, "out of memory");
+    r->H = malloc(r->nf * r->ndof * r->ninp * sizeof *r->H);
+    modal_frf_ws *ws = modal_frf_ws_create(m->n, r->ndof);
+    if (!r->H || !ws) {
+        modal_frf_ws_destroy(ws);
+        return modal_error_set(err, MODAL_ENOMEM, "out of memory");
+    }
+    double tau[MODAL_NROAD];
+    for (int w = 0; w < MODAL_NROAD; w++)
+        tau[w] = o->speed_given ? m->road_delay[w] * m->speed / o->speed : m->road_delay[w];
+    modal_frf_spec spec = {r->dofs, r->ndof, o->road_case, o->deriv, tau};
+    if (o->method == METHOD_DIRECT)
+        st = modal_frf_direct(m, &spec, r->f, r->nf, r->H, ws, err);
+    else
+        st = modal_frf_modal(m, md, &spec, r->f, r->nf, r->H, ws, err);
+    modal_frf_ws_destroy(ws);
+    return st;
+}
 
 int cmd_frf(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
-    return cli_usage_error("'frf' is not built yet");
+    cli_common c;
+    frf_opts o = {NULL, 0.1, 100.0, 0.0, 500, MODAL_SPACING_LOG, MODAL_ROAD_SAME, METHOD_MODAL, 0,
+                  MODAL_DISP};
+    frf_result r = {0};
+    modal_model *m = NULL;
+    modal_modes *md = NULL;
+    cli_output out = {0};
+    modal_error err;
+    modal_error_clear(&err);
+    int rc = cli_parse(&c, argc, argv, cmd_frf_usage, frf_option, &o);
+    if (rc == 0)
+        rc = cli_build(&c, &m, o.method == METHOD_MODAL ? &md : NULL);
+    if (rc == 0) {
+        int st = compute(m, md, &o, &r, &err);
+        if (st != MODAL_OK)
+            rc = cli_fail(&err, st);
+    }
+    if (rc == 0)
+        rc = cli_output_open(&out, c.output);
+    if (rc == 0) {
+        if (c.format == CLI_JSON)
+            write_json(out.f, &r, modal_params_source(c.params), o.road_case,
+                       o.speed_given ? o.speed : m->speed);
+        else
+            write_table(out.f, &r, !c.format_given || c.format == CLI_CSV);
+        rc = cli_output_commit(&out);
+    }
+    result_free(&r);
+    modal_modes_destroy(md);
+    modal_model_destroy(m);
+    cli_common_free(&c);
+    return rc;
 }
