@@ -7,6 +7,7 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 int cli_exit_code(int status)
@@ -252,7 +253,11 @@ int cli_output_commit(cli_output *o)
             return 1;
         return 0;
     }
-    int bad = ferror(o->f);
+    /* mkstemp makes 0600 files; an output file gets the usual 0666 & ~umask */
+    mode_t mask = umask(0);
+    umask(mask);
+    int bad = fchmod(fileno(o->f), 0666 & ~mask) != 0;
+    bad |= ferror(o->f);
     bad |= fclose(o->f) != 0;
     o->f = NULL;
     if (bad || rename(o->tmp, o->path) != 0) {

@@ -1,12 +1,620 @@
-/* cmd_report.c - placeholder until the issue for `modal report` lands. */
-#include "cli.h"
+/* cmd_report.c - `modal report params.ini -o DIR`: one self-contained comfort
+ * report, report.md and report.html with the PNG pictures beside them
+ * (referenced relatively; the HTML has its style inline and loads nothing from
+ * the network).  The pictures and their CSV files come from `modal plot`
+ * (cmd_plot_make); the tables are read back from those CSV files and from
+ * the step run's JSON summary, so the report shows what the commands wrote. */
+#include <ctype.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "cli_plot.h"
 #include "cmds.h"
 
-const char cmd_report_usage[] = "usage: modal report params.ini [options]\n(not built yet)\n";
+const char cmd_report_usage[] =
+    "usage: modal report [params.ini] -o DIR [options]\n"
+    "\n"
+    "Write a comfort report for one vehicle: DIR/report.md and DIR/report.html\n"
+    "(self-contained: inline style, no network) with the PNG pictures and CSV\n"
+    "files beside them.  Sections: the parameters used, the modes (body, seat\n"
+    "and head modes first), the transmissibility road -> seat and head, ISO\n"
+    "2631-1 comfort at every seat and head on the chosen ISO 8608 road and\n"
+    "speed with the Annex C labels, a_w against speed, and the step run's\n"
+    "peaks and settling times.\n"
+    "\n"
+    "options (as `modal plot`):\n"
+    "  -o DIR            output directory (created if missing; required)\n"
+    "  --set K=V         override a parameter (repeatable)\n"
+    "  --road CLASS      ISO 8608 road class (A..H; default C)\n"
+    "  --speed V         vehicle speed, m/s (default vehicle.speed)\n"
+    "  --speeds A:B:N    speeds of the a_w-against-speed picture (default 5:40:8)\n"
+    "  --run-road SPEC   time-domain run over SPEC instead of the paper's step\n"
+    "  --duration T      simulated time of the step run, s (default 25)\n"
+    "  --tmax T          end of the time axis of the step pictures, s\n"
+    "  --vary K=RANGE    also a sweep section (up to two)\n"
+    "Needs gnuplot (apt-get install gnuplot-nox).  Exit status: 0 ok, 1 a\n"
+    "command or gnuplot failed, 2 bad input or gnuplot not installed.\n";
+
+/* ------------------------------------------------------ the two writers */
+
+typedef struct doc {
+    FILE *md, *html;
+} doc;
+
+static void html_text(FILE *f, const char *s)
+{
+    for (; *s; s++) {
+        switch (*s) {
+        case '&': fputs("&amp;", f); break;
+        case '<': fputs("&lt;", f); break;
+        case '>': fputs("&gt;", f); break;
+        case '"': fputs("&quot;", f); break;
+        case '\'': fputs("&#39;", f); break;
+        default: fputc(*s, f);
+        }
+    }
+}
+
+/* Markdown: backslash-escape what could start markup or end a table cell. */
+static void md_text(FILE *f, const char *s)
+{
+    for (; *s; s++) {
+        if (strchr("\\`*_[]<>|#", *s))
+            fputc('\\', f);
+        if (*s == '\n')
+            fputc(' ', f);
+        else
+            fputc(*s, f);
+    }
+}
+
+static void doc_heading(doc *d, int level, const char *text)
+{
+    fprintf(d->md, "\n%.*s ", level, "######");
+    md_text(d->md, text);
+    fputs("\n\n", d->md);
+    char id[64];
+    size_t n = 0;
+    for (const char *p = text; *p && n < sizeof id - 1; p++)
+        id[n++] = isalnum((unsigned char)*p) ? (char)tolower((unsigned char)*p) : '-';
+    id[n] = '\0';
+    fprintf(d->html, "<h%d id=\"%s\">", level, id);
+    html_text(d->html, text);
+    fprintf(d->html, "</h%d>\n", level);
+}
+
+static void doc_para(doc *d, const char *text)
+{
+    md_text(d->md, text);
+    fputs("\n\n", d->md);
+    fputs("<p>", d->html);
+    html_text(d->html, text);
+    fputs("</p>\n", d->html);
+}
+
+static void doc_image(doc *d, const char *file, const char *alt)
+{
+    fputs("![", d->md);
+    md_text(d->md, alt);
+    fprintf(d->md, "](%s)\n\n", file);
+    fputs("<figure><a href=\"", d->html);
+    html_text(d->html, file);
+    fputs("\"><img src=\"", d->html);
+    html_text(d->html, file);
+    fputs("\" alt=\"", d->html);
+    html_text(d->html, alt);
+    fputs("\"></a><figcaption>", d->html);
+    html_text(d->html, alt);
+    fputs("</figcaption></figure>\n", d->html);
+}
+
+/* A list of links to the data files (relative names). */
+static void doc_files(doc *d, const char *const *files, size_t n)
+{
+    fputs("Data: ", d->md);
+    fputs("<p class=\"files\">Data: ", d->html);
+    for (size_t k = 0; k < n; k++) {
+        fprintf(d->md, "%s[", k ? ", " : "");
+        md_text(d->md, files[k]);
+        fprintf(d->md, "](%s)", files[k]);
+        fprintf(d->html, "%s<a href=\"", k ? ", " : "");
+        html_text(d->html, files[k]);
+        fputs("\">", d->html);
+        html_text(d->html, files[k]);
+        fputs("</a>", d->html);
+    }
+    fputs("\n\n", d->md);
+    fputs("</p>\n", d->html);
+}
+
+/* Tables: align is one letter per column, 'l' or 'r'. */
+static void doc_table_head(doc *d, const char *const *head, const char *align)
+{
+    size_t n = strlen(align);
+    fputs("<table>\n<thead><tr>", d->html);
+    for (size_t k = 0; k < n; k++) {
+        fputs("| ", d->md);
+        md_text(d->md, head[k]);
+        fputc(' ', d->md);
+        fprintf(d->html, "<th class=\"%c\">", align[k]);
+        html_text(d->html, head[k]);
+        fputs("</th>", d->html);
+    }
+    fputs("|\n", d->md);
+    for (size_t k = 0; k < n; k++)
+        fputs(align[k] == 'r' ? "| ---: " : "| :--- ", d->md);
+    fputs("|\n", d->md);
+    fputs("</tr></thead>\n<tbody>\n", d->html);
+}
+
+static void doc_table_row(doc *d, const char *const *cell, const char *align)
+{
+    size_t n = strlen(align);
+    fputs("<tr>", d->html);
+    for (size_t k = 0; k < n; k++) {
+        fputs("| ", d->md);
+        md_text(d->md, cell[k]);
+        fputc(' ', d->md);
+        fprintf(d->html, "<td class=\"%c\">", align[k]);
+        html_text(d->html, cell[k]);
+        fputs("</td>", d->html);
+    }
+    fputs("|\n", d->md);
+    fputs("</tr>\n", d->html);
+}
+
+static void doc_table_end(doc *d)
+{
+    fputc('\n', d->md);
+    fputs("</tbody>\n</table>\n", d->html);
+}
+
+static const char html_style[] =
+    "body{font-family:sans-serif;max-width:72em;margin:1em auto;padding:0 1em;"
+    "color:#222;line-height:1.4}\n"
+    "h1{font-size:1.6em;border-bottom:2px solid #1f77b4}h2{margin-top:2em;"
+    "border-bottom:1px solid #ccc}\n"
+    "table{border-collapse:collapse;margin:0.5em 0 1em;font-size:0.9em}\n"
+    "th,td{border:1px solid #ccc;padding:0.2em 0.6em}th{background:#eef3f8}\n"
+    "td.r,th.r{text-align:right;font-variant-numeric:tabular-nums}td.l,th.l{text-align:left}\n"
+    "tbody tr:nth-child(even){background:#f7f7f7}\n"
+    "figure{margin:1em 0}img{max-width:100%;border:1px solid #ddd}\n"
+    "figcaption{font-size:0.85em;color:#555}p.files{font-size:0.85em}\n"
+    "nav{font-size:0.9em}\n";
+
+/* ------------------------------------------------------------ sections */
+
+static void fmt(char *buf, size_t size, double x)
+{
+    if (isnan(x))
+        snprintf(buf, size, "-");
+    else
+        snprintf(buf, size, "%.4g", x);
+}
+
+/* The value of parameter `id` as text: one value, or one per instance when
+ * they differ ("1: 15000, 2: 12000, ..."). */
+static void param_value(const modal_params *p, const modal_param_def *def, char *buf,
+                        size_t size)
+{
+    int ninst = def->scope == MODAL_SCOPE_WHEEL ? MODAL_NWHEELS
+              : def->scope == MODAL_SCOPE_SEAT  ? MODAL_NSEATS : 0;
+    double v0 = modal_params_value(p, def->id, ninst ? 1 : 0);
+    int same = 1;
+    for (int k = 2; k <= ninst; k++)
+        same &= modal_params_value(p, def->id, k) == v0;
+    size_t n = 0;
+    buf[0] = '\0';
+    for (int k = same ? (ninst ? 1 : 0) : 1; k <= (same ? (ninst ? 1 : 0) : ninst) && n < size;
+         k++) {
+        double v = modal_params_value(p, def->id, k);
+        char num[48];
+        if (def->kind == MODAL_KIND_BOOL)
+            snprintf(num, sizeof num, "%s", v != 0 ? "true" : "false");
+        else
+            snprintf(num, sizeof num, "%.10g", v);
+        if (same)
+            n += (size_t)snprintf(buf + n, size - n, "%s", num);
+        else
+            n += (size_t)snprintf(buf + n, size - n, "%s%d: %s", k > 1 ? ", " : "", k, num);
+    }
+}
+
+static void section_parameters(doc *d, const cli_plot_job *job)
+{
+    doc_heading(d, 2, "Vehicle parameters");
+    char text[1024];
+    snprintf(text, sizeof text,
+             "The values used (parameter file %s%s), as modal defaults lists them; "
+             "per-wheel and per-seat values are listed separately where they differ "
+             "(wheels and seats 1 front left, 2 rear left, 3 rear right, 4 front right).",
+             job->common.param_path ? job->common.param_path : "none: the paper's values",
+             job->common.nsets ? ", with the --set overrides" : "");
+    doc_para(d, text);
+    static const char *const head[] = { "parameter", "value", "unit", "symbol", "meaning" };
+    doc_table_head(d, head, "lrlll");
+    for (int id = 0; id < MODAL_NPARAMS; id++) {
+        const modal_param_def *def = modal_param_def_get(id);
+        if (!def)
+            continue;
+        char name[128], value[512];
+        snprintf(name, sizeof name, "%s.%s", def->section, def->key);
+        param_value(job->common.params, def, value, sizeof value);
+        const char *cells[] = { name, value, def->unit ? def->unit : "",
+                                def->symbol ? def->symbol : "", def->doc ? def->doc : "" };
+        doc_table_row(d, cells, "lrlll");
+    }
+    doc_table_end(d);
+}
+
+static int is_key_group(const char *g)
+{
+    return !strcmp(g, "body_bounce") || !strcmp(g, "pitch") || !strcmp(g, "roll") ||
+           !strcmp(g, "seat") || !strcmp(g, "head");
+}
+
+static void modes_table(doc *d, const cli_csv *m, int key_only)
+{
+    static const char *const head[] = { "mode", "f undamped (Hz)", "f damped (Hz)",
+                                        "damping ratio", "dominant group", "energy share" };
+    int cm = cli_csv_col(m, "mode"), cf = cli_csv_col(m, "f_undamped_hz");
+    int cd = cli_csv_col(m, "f_damped_hz"), cz = cli_csv_col(m, "damping_ratio");
+    int cg = cli_csv_col(m, "group"), ce = cli_csv_col(m, "energy_share");
+    doc_table_head(d, head, "rrrrlr");
+    for (size_t r = 0; r < m->nrow; r++) {
+        const char *g = cli_csv_get(m, r, cg);
+        if (key_only && !is_key_group(g))
+            continue;
+        char f[32], fd[32], z[48], e[32];
+        fmt(f, sizeof f, cli_csv_num(m, r, cf));
+        double fdv = cli_csv_num(m, r, cd), zv = cli_csv_num(m, r, cz);
+        if (isnan(fdv))
+            snprintf(fd, sizeof fd, "overdamped");
+        else
+            fmt(fd, sizeof fd, fdv);
+        fmt(z, sizeof z, zv);
+        snprintf(e, sizeof e, "%.0f %%", 100 * cli_csv_num(m, r, ce));
+        const char *cells[] = { cli_csv_get(m, r, cm), f, fd, z, g, e };
+        doc_table_row(d, cells, "rrrrlr");
+    }
+    doc_table_end(d);
+}
+
+static int section_modes(doc *d, const cli_plot_job *job)
+{
+    char path[4200];
+    snprintf(path, sizeof path, "%s/modes.csv", job->dir);
+    cli_csv m;
+    int rc = cli_csv_read(path, &m);
+    if (rc != 0)
+        return rc;
+    doc_heading(d, 2, "Modes");
+    doc_para(d, "Undamped natural frequencies (K phi = w^2 M phi) with the damped frequency "
+                "and damping ratio of the matching state-space eigenvalues; an overdamped "
+                "mode (real eigenvalues) has no damped frequency and an equivalent damping "
+                "ratio above 1.  The group is the one holding the largest share of the "
+                "mode's kinetic energy (summed over repeated-frequency clusters).");
+    doc_heading(d, 3, "Body, seat and head modes");
+    modes_table(d, &m, 1);
+    doc_image(d, "modes.png", "Frequency and damping ratio of every mode, coloured by group");
+    doc_image(d, "energy.png", "Kinetic energy shares of the body, seat and head modes");
+    doc_heading(d, 3, "All modes");
+    modes_table(d, &m, 0);
+    static const char *const files[] = { "modes.csv", "energy.csv" };
+    doc_files(d, files, 2);
+    cli_csv_free(&m);
+    return 0;
+}
+
+static void section_frf(doc *d, const cli_plot_job *job)
+{
+    char text[512];
+    doc_heading(d, 2, "Transmissibility road to seat and head");
+    snprintf(text, sizeof text,
+             "Acceleration of each seat (the seat mass) and each occupant's head per road "
+             "acceleration, the same profile under both tracks, rear wheels delayed by "
+             "(d1+d2)/v at %g m/s.  Dashed lines: the underdamped body bounce and seat "
+             "modes; dotted: the ISO 2631-1 Wk weighting (right axis).", job->speed_value);
+    doc_para(d, text);
+    doc_image(d, "frf.png", "Transmissibility road -> seat and road -> head per occupant");
+    static const char *const files[] = { "frf.csv", "wk.csv" };
+    doc_files(d, files, 2);
+}
+
+static int section_comfort(doc *d, const cli_plot_job *job)
+{
+    char path[4200], text[768];
+    snprintf(path, sizeof path, "%s/comfort.csv", job->dir);
+    cli_csv t;
+    int rc = cli_csv_read(path, &t);
+    if (rc != 0)
+        return rc;
+    doc_heading(d, 2, "Comfort (ISO 2631-1)");
+    snprintf(text, sizeof text,
+             "Frequency-weighted r.m.s. acceleration a_w (Wk, 0.5-80 Hz) and the unweighted "
+             "r.m.s. at every seat and head on an ISO 8608 class %s road at %g m/s, with the "
+             "likely reaction of ISO 2631-1:1997 Annex C.",
+             job->road ? job->road : "C", job->speed_value);
+    doc_para(d, text);
+    static const char *const head[] = { "location", "a_w (m/s^2)", "r.m.s. (m/s^2)",
+                                        "ISO 2631-1 Annex C" };
+    int cl = cli_csv_col(&t, "location"), ca = cli_csv_col(&t, "aw_rms");
+    int cr = cli_csv_col(&t, "rms"), cc = cli_csv_col(&t, "comfort");
+    doc_table_head(d, head, "lrrl");
+    for (size_t r = 0; r < t.nrow; r++) {
+        char a[32], s[32];
+        fmt(a, sizeof a, cli_csv_num(&t, r, ca));
+        fmt(s, sizeof s, cli_csv_num(&t, r, cr));
+        const char *cells[] = { cli_csv_get(&t, r, cl), a, s, cli_csv_get(&t, r, cc) };
+        doc_table_row(d, cells, "lrrl");
+    }
+    doc_table_end(d);
+    doc_image(d, "comfort.png", "a_w per seat and head against the ISO 2631-1 comfort bands");
+    doc_para(d, "ISO 2631-1 Annex C bands (they overlap; a value in an overlap carries both "
+                "labels): below 0.315 m/s^2 not uncomfortable; 0.315-0.63 a little "
+                "uncomfortable; 0.5-1 fairly uncomfortable; 0.8-1.6 uncomfortable; "
+                "1.25-2.5 very uncomfortable; above 2 extremely uncomfortable.");
+    doc_image(d, "comfort_speed.png", "a_w at every seat and head against vehicle speed");
+    static const char *const files[] = { "comfort.csv", "comfort_speed.csv" };
+    doc_files(d, files, 2);
+    cli_csv_free(&t);
+    return 0;
+}
+
+/* The key figures first: lowest body bounce and seat modes, the worst seat
+ * and head on the road. */
+static int section_summary(doc *d, const cli_plot_job *job)
+{
+    char path[4200], text[1024];
+    cli_csv m, t;
+    snprintf(path, sizeof path, "%s/modes.csv", job->dir);
+    int rc = cli_csv_read(path, &m);
+    if (rc != 0)
+        return rc;
+    snprintf(path, sizeof path, "%s/comfort.csv", job->dir);
+    if ((rc = cli_csv_read(path, &t)) != 0) {
+        cli_csv_free(&m);
+        return rc;
+    }
+    int cg = cli_csv_col(&m, "group"), cf = cli_csv_col(&m, "f_undamped_hz");
+    double f_body = NAN, f_seat = NAN;
+    for (size_t r = 0; r < m.nrow; r++) {
+        const char *g = cli_csv_get(&m, r, cg);
+        double f = cli_csv_num(&m, r, cf);
+        if (!strcmp(g, "body_bounce") && !(f >= f_body))
+            f_body = f;
+        if (!strcmp(g, "seat") && !(f >= f_seat))
+            f_seat = f;
+    }
+    int cl = cli_csv_col(&t, "location"), ca = cli_csv_col(&t, "aw_rms");
+    int cc = cli_csv_col(&t, "comfort");
+    long worst[2] = { -1, -1 }; /* seat, head */
+    for (size_t r = 0; r < t.nrow; r++) {
+        int h = strncmp(cli_csv_get(&t, r, cl), "head", 4) == 0;
+        if (worst[h] < 0 || cli_csv_num(&t, r, ca) > cli_csv_num(&t, (size_t)worst[h], ca))
+            worst[h] = (long)r;
+    }
+    doc_heading(d, 2, "Summary");
+    size_t n = (size_t)snprintf(text, sizeof text,
+                                "Lowest body bounce mode %.3g Hz, lowest seat mode %.3g Hz.",
+                                f_body, f_seat);
+    for (int h = 0; h < 2 && n < sizeof text; h++)
+        if (worst[h] >= 0)
+            n += (size_t)snprintf(text + n, sizeof text - n,
+                                  " Largest a_w at a %s: %s, %.3g m/s^2 (%s).",
+                                  h ? "head" : "seat", cli_csv_get(&t, (size_t)worst[h], cl),
+                                  cli_csv_num(&t, (size_t)worst[h], ca),
+                                  cli_csv_get(&t, (size_t)worst[h], cc));
+    doc_para(d, text);
+    cli_csv_free(&m);
+    cli_csv_free(&t);
+    return 0;
+}
+
+/* The number after "key": in a JSON object text, NaN if absent. */
+static double json_num(const char *obj, const char *key)
+{
+    char pat[64];
+    snprintf(pat, sizeof pat, "\"%s\":", key);
+    const char *p = strstr(obj, pat);
+    return p ? strtod(p + strlen(pat), NULL) : NAN;
+}
+
+static void json_str(const char *obj, const char *key, char *buf, size_t size)
+{
+    char pat[64];
+    snprintf(pat, sizeof pat, "\"%s\": \"", key);
+    const char *p = strstr(obj, pat);
+    buf[0] = '\0';
+    if (!p)
+        return;
+    p += strlen(pat);
+    size_t n = 0;
+    while (*p && *p != '"' && n < size - 1)
+        buf[n++] = *p++;
+    buf[n] = '\0';
+}
+
+/* The step run's summary (`modal step --summary --format json`), one channel
+ * object per {"name": ...}. */
+static int section_step(doc *d, const char *json_path)
+{
+    FILE *f = fopen(json_path, "r");
+    if (!f) {
+        fprintf(stderr, "modal: error: cannot read '%s'\n", json_path);
+        return 1;
+    }
+    static char text[1 << 16];
+    size_t n = fread(text, 1, sizeof text - 1, f);
+    fclose(f);
+    text[n] = '\0';
+    char road[256], para[768];
+    json_str(text, "road", road, sizeof road);
+    doc_heading(d, 2, "Step run");
+    snprintf(para, sizeof para,
+             "Time-domain run (exact state-space integration) over %s at %g m/s, %g s "
+             "from rest, dt %g s: peak |x|, |v|, |a| of every channel and when they occur, "
+             "the settling time (last time |x - x_final| exceeds 2 %% of its peak) and the "
+             "final position.  Units m, m/s, m/s^2 (pitch and roll rad, rad/s, rad/s^2).",
+             road[0] ? road : "the road", json_num(text, "speed"), json_num(text, "duration"),
+             json_num(text, "dt"));
+    doc_para(d, para);
+    static const char *const head[] = { "channel", "peak |x|", "at (s)", "peak |v|", "at (s)",
+                                        "peak |a|", "at (s)", "settling (s)", "final x" };
+    static const char *const keys[] = { "peak_x", "peak_x_time", "peak_v", "peak_v_time",
+                                        "peak_a", "peak_a_time", "settling_time", "final_x" };
+    doc_table_head(d, head, "lrrrrrrrr");
+    int rows = 0;
+    for (char *p = strstr(text, "{\"name\""); p; p = strstr(p + 1, "{\"name\"")) {
+        char *end = strchr(p, '}');
+        if (!end)
+            break;
+        *end = '\0';
+        char name[64], cell[8][32];
+        json_str(p, "name", name, sizeof name);
+        const char *cells[9] = { name };
+        for (int k = 0; k < 8; k++) {
+            fmt(cell[k], sizeof cell[k], json_num(p, keys[k]));
+            cells[k + 1] = cell[k];
+        }
+        doc_table_row(d, cells, "lrrrrrrrr");
+        *end = '}';
+        rows++;
+    }
+    doc_table_end(d);
+    if (rows == 0) {
+        fprintf(stderr, "modal: error: '%s' holds no channel summaries\n", json_path);
+        return 1;
+    }
+    doc_image(d, "step.png", "Position, velocity and acceleration of body, seats and heads "
+                             "(cf. the paper's Figure 13)");
+    doc_image(d, "road.png", "Road input at each tyre (cf. the paper's Figure 12)");
+    static const char *const files[] = { "step.csv", "road.csv", "step_summary.json" };
+    doc_files(d, files, 3);
+    return 0;
+}
+
+static void section_sweep(doc *d)
+{
+    doc_heading(d, 2, "Parameter sweep");
+    doc_para(d, "a_w at every seat and head and the lowest body bounce, seat and head mode "
+                "frequencies against the swept parameter(s); the option with the lowest "
+                "head a_w is marked.");
+    doc_image(d, "sweep.png", "Sweep: comfort and mode frequencies against the swept parameter");
+    static const char *const files[] = { "sweep.csv" };
+    doc_files(d, files, 1);
+}
+
+/* ----------------------------------------------------------- the report */
+
+static int step_summary(const cli_plot_job *job, char *path, size_t size)
+{
+    cli_argv a = { 0 };
+    cmd_plot_base_args(job, &a, job->run_road ? "run" : "step");
+    if (job->run_road) {
+        cli_argv_push(&a, "--road");
+        cli_argv_push(&a, job->run_road);
+    }
+    if (job->duration) {
+        cli_argv_push(&a, "--duration");
+        cli_argv_push(&a, job->duration);
+    }
+    cli_argv_push(&a, "--summary");
+    cli_argv_push(&a, "--format");
+    cli_argv_push(&a, "json");
+    snprintf(path, size, "%s/step_summary.json", job->dir);
+    int rc = cli_plot_run(job->exe, &a, path);
+    cli_argv_free(&a);
+    return rc;
+}
+
+static void html_begin(doc *d, const char *title)
+{
+    fputs("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>",
+          d->html);
+    html_text(d->html, title);
+    fprintf(d->html, "</title>\n<style>\n%s</style>\n</head>\n<body>\n", html_style);
+}
+
+static int write_report(const cli_plot_job *job, const char *json, doc *d)
+{
+    char title[1024], line[1024];
+    const char *src = job->common.param_path ? job->common.param_path : "the paper's vehicle";
+    snprintf(title, sizeof title, "Ride comfort report: %s", src);
+    html_begin(d, title);
+    doc_heading(d, 1, title);
+    time_t now = time(NULL);
+    char when[64] = "";
+    struct tm tmv;
+    if (gmtime_r(&now, &tmv))
+        strftime(when, sizeof when, "%Y-%m-%d %H:%M UTC", &tmv);
+    snprintf(line, sizeof line,
+             "modal %s, %s.  Road: ISO 8608 class %s; speed %g m/s.  39-DOF vehicle-seat-"
+             "occupant model of Tuncdamar (2021) with the occupant model of Abbas (2010).",
+             MODAL_VERSION, when, job->road ? job->road : "C", job->speed_value);
+    doc_para(d, line);
+    fputs("<nav>Contents: <a href=\"#summary\">summary</a> | "
+          "<a href=\"#vehicle-parameters\">parameters</a> | "
+          "<a href=\"#modes\">modes</a> | "
+          "<a href=\"#transmissibility-road-to-seat-and-head\">transmissibility</a> | "
+          "<a href=\"#comfort--iso-2631-1-\">comfort</a> | "
+          "<a href=\"#step-run\">step run</a></nav>\n", d->html);
+    int rc = section_summary(d, job);
+    if (rc == 0) {
+        section_parameters(d, job);
+        rc = section_modes(d, job);
+    }
+    if (rc == 0) {
+        section_frf(d, job);
+        rc = section_comfort(d, job);
+    }
+    if (rc == 0)
+        rc = section_step(d, json);
+    if (rc == 0 && job->nvary)
+        section_sweep(d);
+    fputs("</body>\n</html>\n", d->html);
+    return rc;
+}
 
 int cmd_report(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
-    return cli_usage_error("'report' is not built yet");
+    cli_plot_job job;
+    int rc = cli_plot_job_init(&job, argc, argv, cmd_report_usage);
+    if (rc != 0) {
+        cli_plot_job_free(&job);
+        return rc;
+    }
+    char json[4200], md_path[4200], html_path[4200];
+    int kinds = CLI_PLOT_MODES | CLI_PLOT_FRF | CLI_PLOT_COMFORT | CLI_PLOT_STEP;
+    if (job.nvary)
+        kinds |= CLI_PLOT_SWEEP;
+    if (job.data)
+        rc = cli_usage_error("report: --data is for `modal plot`; the report makes its own data");
+    if (rc == 0)
+        rc = cmd_plot_make(&job, kinds, 1);
+    if (rc == 0)
+        rc = step_summary(&job, json, sizeof json);
+    cli_output md = { 0 }, html = { 0 };
+    snprintf(md_path, sizeof md_path, "%s/report.md", job.dir);
+    snprintf(html_path, sizeof html_path, "%s/report.html", job.dir);
+    if (rc == 0 && (rc = cli_output_open(&md, md_path)) == 0 &&
+        (rc = cli_output_open(&html, html_path)) != 0)
+        cli_output_abort(&md);
+    if (rc == 0) {
+        doc d = { md.f, html.f };
+        rc = write_report(&job, json, &d);
+        if (rc == 0 && (rc = cli_output_commit(&md)) == 0)
+            rc = cli_output_commit(&html);
+        if (rc != 0) {
+            cli_output_abort(&md);
+            cli_output_abort(&html);
+        }
+    }
+    if (rc == 0) {
+        printf("%s\n%s\n", md_path, html_path);
+    }
+    cli_plot_job_free(&job);
+    return rc;
 }
