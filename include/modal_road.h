@@ -81,7 +81,8 @@ modal_road *modal_road_read_profile(const char *path, modal_error *err);
 
 /* Parse a spec string (see top).  speed (m/s) converts time= to distance;
  * length (m) is how far the road must reach (random roads: v*T + wheelbase).
- * The message names the spec and the bad key/value. */
+ * The message names the spec and the bad key/value; an unreadable profile
+ * file is MODAL_EINPUT here (a bad path in the user's spec). */
 modal_road *modal_road_parse(const char *spec, double speed, double length,
                              modal_error *err);
 
@@ -100,6 +101,11 @@ double modal_road_eval_left(const modal_road *r, int track, double s);
 /* The first breakpoint (jump or kink) at distance > s on `track`: returns 1
  * and sets *s_event, or 0 if there is none (also for sampled roads). */
 int modal_road_next_event(const modal_road *r, int track, double s, double *s_event);
+
+/* Distance covered by the data of a measured profile (m, from its first
+ * point); INFINITY for every other kind (shapes are level beyond, random
+ * roads periodic). */
+double modal_road_length(const modal_road *r);
 
 /* For random roads: the profile samples of a track (n values, spacing *ds);
  * NULL for other kinds.  For tests (PSD check) and plots. */

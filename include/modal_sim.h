@@ -27,16 +27,25 @@
  * blocks of samples with one dgemm.  Memory: O(n^2 + blocks), independent of
  * the run length (output is streamed through a callback).
  *
- * Nonlinear runs (model->nonlinear, opts.nonlinear = 1): cubic springs add
- * the force remainder r(delta) = B (3 delta_s delta^2 + delta^3) of each
- * element to the linear system (the linear part stays exact); integrated by
- * an exponential Rosenbrock-Euler / exponential trapezoid pair with step
- * doubling error control, see modal_sim_run.
+ * Nonlinear runs (opts.nonlinear = 1): every element with k_cubic != 0 adds
+ * the force remainder r = B (3 delta_s d^2 + d^3) (d its dynamic deflection,
+ * including the road for a tyre) to the linear system, whose part A z + B u
+ * stays exact.  Integrated by ETD2RK (Cox & Matthews 2002: the remainder
+ * linear in time over the step, through the same Van Loan exponential with
+ * the joint input [u; r]) with step-doubling error control on dyadic
+ * substeps dt/2^k (local error <= rtol max(|z|_inf, 1e-3)).  The linearized
+ * run is propagated alongside and the largest differences are kept
+ * (modal_sim_nl_report_get).  Always the DENSE propagator.
+ *
+ * Cost (the paper's run, 25 001 samples, 78 states, 11 outputs): create
+ * ~2 ms (dgeev + one 86 x 86 exponential), run ~8 ms with the modal
+ * propagator, ~20 ms dense.
  */
 #ifndef MODAL_SIM_H
 #define MODAL_SIM_H
 
 #include <stddef.h>
+#include <stdio.h>
 #include "modal_model.h"
 #include "modal_road.h"
 #include "modal_status.h"
@@ -68,8 +77,8 @@ typedef struct modal_sim_channel_summary {
     double peak[3];       /* max |x|, |v|, |a| */
     double peak_time[3];  /* when (s) */
     double final[3];      /* values at the last sample */
-    double settling_time; /* last t with |x - x_final| > 2 % of max |x - x_final|
-                             (0 if never; needs summary_settling = 1) */
+    double settling_time; /* last t with |x - x_final| > 2 % of peak |x|
+                             (0 if never; needs settling = 1 in modal_sim_run) */
 } modal_sim_channel_summary;
 
 typedef struct modal_sim modal_sim; /* opaque: discretization + workspaces */
@@ -90,16 +99,17 @@ int modal_sim_propagator(const modal_sim *s);        /* DENSE or MODAL in use */
 
 /* Run from rest (z = 0) over `road`.  fn may be NULL (summary only); sum may
  * be NULL or an array of nout summaries.  With settling = 1 the run is made
- * twice (it is deterministic) to find settling times against the final
- * value; otherwise settling_time is 0.  Reuses the workspaces: call it as
+ * twice (it is deterministic; fn is called in the first pass only) to find
+ * settling times against the final value and peak; otherwise
+ * settling_time is 0.  Reuses the workspaces: call it as
  * often as wanted.  Returns MODAL_OK, a negative status, or fn's nonzero
  * return value. */
 int modal_sim_run(modal_sim *s, const modal_road *road, modal_sim_sample_fn fn, void *ctx,
                   modal_sim_channel_summary *sum, int settling, modal_error *err);
 
 /* After a nonlinear run: max over samples and outputs of |x_nl - x_lin| per
- * quantity (x, v, a), and the number of accepted and rejected steps.  The
- * linear run is made alongside the nonlinear one. */
+ * quantity (x, v, a), when and where, and the number of accepted and
+ * rejected (double) steps.  MODAL_EINPUT if the sim is not nonlinear. */
 typedef struct modal_sim_nl_report {
     double max_diff[3];
     double max_diff_time[3];
@@ -112,5 +122,25 @@ int modal_sim_nl_report_get(const modal_sim *s, modal_sim_nl_report *rep);
  * (ns x MODAL_NROAD), ns = 2n, column-major. */
 int modal_sim_discretize(const modal_sim *s, double h, double *Phi, double *G1, double *G2);
 size_t modal_sim_nstates(const modal_sim *s);
+
+/* ---- fast CSV output ------------------------------------------------------
+ * A streaming writer of run samples: header "time_s,<name>_x,<name>_v,
+ * <name>_a,...", then one row per sample, time with up to 9 decimals,
+ * values with 10 significant digits (relative rounding <= 5e-10), formatted
+ * by hand (10x faster than snprintf "%.9e") in chunks of 1024 rows; one
+ * helper thread per writer formats 70 % of each chunk while the caller
+ * formats the rest and simulates on.  Memory is bounded by the chunk.  Use
+ * modal_sim_csv_sample as the modal_sim_sample_fn with the writer as ctx
+ * (it returns nonzero once a write failed, which stops the run).  The paper's
+ * run: create + run + CSV ~16 ms. */
+typedef struct modal_sim_csv modal_sim_csv; /* opaque */
+
+/* Writes the header at once if names is not NULL.  NULL if out of memory. */
+modal_sim_csv *modal_sim_csv_create(FILE *f, const char *const *names, size_t nout);
+int modal_sim_csv_sample(void *ctx, size_t k, double t, const double *x, const double *v,
+                         const double *a, size_t nout);
+/* Write what is buffered and fflush: MODAL_OK or MODAL_EIO. */
+int modal_sim_csv_finish(modal_sim_csv *w);
+void modal_sim_csv_destroy(modal_sim_csv *w); /* NULL is a no-op; does not close f */
 
 #endif

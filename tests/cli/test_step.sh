@@ -1,0 +1,85 @@
+#!/bin/sh
+# CLI tests of `modal step` and `modal run` (time-domain runs).
+. "$(dirname "$0")/lib.sh"
+P="$DATA/params.ini"
+
+# The paper's run: header, 25 001 samples, final values, roll zero.
+if check_ok step_default step "$P" --quiet; then
+  want="time_s,body_bounce_x,body_bounce_v,body_bounce_a,pitch_x,pitch_v,pitch_a,roll_x,roll_v,roll_a"
+  for n in seat1 seat2 seat3 seat4 head1 head2 head3 head4; do want="$want,${n}_x,${n}_v,${n}_a"; done
+  if [ "$(head -n 1 "$T/out")" = "$want" ]; then ok step_header; else notok step_header "$(head -n 1 "$T/out")"; fi
+  rows=$(wc -l < "$T/out")
+  if [ "$rows" -eq 25002 ]; then ok step_rows; else notok step_rows "$rows rows"; fi
+  last=$(tail -n 1 "$T/out")
+  msg=$(echo "$last" | awk -F, '{
+      if ($1 != 25) { print "last time " $1; exit 1 }
+      if (($2 - 0.3)^2 > 1e-16 || ($11 - 0.3)^2 > 1e-16 || ($23 - 0.3)^2 > 1e-16) { print "final x not 0.3: " $2 " " $11 " " $23; exit 1 }
+      if ($5^2 > 1e-16 || $8^2 > 1e-16) { print "pitch/roll not 0: " $5 " " $8; exit 1 } }')
+  if [ $? -eq 0 ]; then ok step_final_values; else notok step_final_values "$msg"; fi
+  msg=$(awk -F, 'NR > 1 && ($8 > 1e-12 || $8 < -1e-12) { print "row " NR " roll " $8; exit 1 }' "$T/out")
+  if [ $? -eq 0 ]; then ok step_roll_zero; else notok step_roll_zero "$msg"; fi
+  cp "$T/out" "$T/step_1ms.csv"
+fi
+
+# dt and dt/2 agree at common instants (exact integration), here over 2 s.
+check_ok step_dt1 step "$P" --duration 2 --quiet && cp "$T/out" "$T/a.csv"
+check_ok step_dt2 step "$P" --duration 2 --dt 0.0005 --quiet && awk 'NR == 1 || NR % 2 == 0' "$T/out" > "$T/b.csv"
+csv_compare step_dt_independent "$T/b.csv" "$T/a.csv" 1e-8 1e-10
+
+# Summary on stderr by default; --summary (text / json) on stdout.
+run_modal step "$P" --duration 3 -o "$T/s.csv"
+if [ "$RC" -eq 0 ] && grep -q "^head1 " "$T/err" && grep -q "settle" "$T/err"; then ok step_summary_stderr
+else notok step_summary_stderr "status $RC: $(head -c 300 "$T/err")"; fi
+if check_ok step_summary_json step "$P" --duration 3 --summary --format json; then
+  if /usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["channels"][0]["name"]=="body_bounce"; assert abs(d["channels"][0]["final_x"]-0.3)<0.01' "$T/out" 2>"$T/py"; then ok step_json_valid
+  else notok step_json_valid "$(cat "$T/py")"; fi
+fi
+check_ok step_comfort step "$P" --duration 5 --comfort --summary && {
+  if grep -q "a_w" "$T/out" && grep -q "head1" "$T/out"; then ok step_comfort_table; else notok step_comfort_table "$(head -c 300 "$T/out")"; fi; }
+
+# Channels.
+if check_ok step_channels_all step "$P" --duration 0.01 --channels all --quiet; then
+  if head -n 1 "$T/out" | grep -q "wheel1_x,wheel1_v,wheel1_a" && head -n 1 "$T/out" | grep -q "p4_head_a"; then ok step_all_header
+  else notok step_all_header "$(head -c 200 "$T/out")"; fi
+fi
+check_ok step_channels_list step "$P" --duration 0.01 --channels head2,wheel3 --quiet
+
+# Roads of `modal run`.
+check_ok run_bump run "$P" --road bump:length=0.5,height=0.05,time=0.1 --duration 2 --quiet
+check_ok run_pothole run "$P" --road pothole:length=0.3,height=0.04,side=left --duration 2 --quiet
+check_ok run_ramp run "$P" --road ramp:height=0.1,length=2 --duration 2 --quiet
+check_ok run_iso8608 run "$P" --road iso8608:class=D,seed=3 --duration 2 --quiet
+printf 'distance_m,elevation_m\n0,0\n5,0.01\n10,0.0\n20,0.02\n' > "$T/prof.csv"
+check_ok run_profile run "$P" --road "profile:file=$T/prof.csv" --duration 1 --quiet
+if grep -q "held at its last elevation" "$T/err"; then ok run_profile_short_warning; else notok run_profile_short_warning "no warning: $(head -c 200 "$T/err")"; fi
+check_ok run_step_same_as_step run "$P" --road step --duration 2 --quiet && cp "$T/out" "$T/r.csv"
+csv_compare run_step_matches_step "$T/r.csv" "$T/a.csv" 0 0
+
+# Bad input: status 2 and a message naming the problem; no partial file.
+check_fails bad_road 2 "unknown road 'bumpy'" run "$P" --road bumpy:length=1
+check_fails bad_road_key 2 "unknown key 'depth'" run "$P" --road pothole:depth=1
+check_fails bad_road_value 2 "height=abc is not a number" run "$P" --road bump:height=abc
+check_fails bad_road_length 2 "length=0 must be > 0" run "$P" --road bump:length=0
+check_fails missing_road 2 "--road SPEC is required" run "$P"
+check_fails bad_dt 2 "--dt '0': must be > 0" step "$P" --dt 0
+check_fails bad_dt_negative 2 "--dt '-1': must be > 0" step "$P" --dt -1
+check_fails bad_duration 2 "--duration '0': must be > 0" step "$P" --duration 0
+check_fails bad_speed 2 "--speed '-20': must be > 0" step "$P" --speed -20
+check_fails bad_dt_text 2 "--dt 'fast': expected a finite number" step "$P" --dt fast
+check_fails bad_channel 2 "unknown or empty output 'nose'" step "$P" --channels nose
+check_fails bad_hold 2 "--hold 'cubic'" step "$P" --hold cubic
+check_fails bad_weighting 2 "--weighting 'Wz'" step "$P" --weighting Wz
+check_fails profile_missing 2 "cannot open" run "$P" --road profile:file=$T/nope.csv
+printf '0,0\n1,0.1\n1,0.2\n' > "$T/bad1.csv"
+check_fails profile_not_increasing 2 "bad1.csv:3: distance" run "$P" --road "profile:file=$T/bad1.csv"
+printf 'x,y\n0,0\n1,zz\n' > "$T/bad2.csv"
+check_fails profile_bad_number 2 "bad2.csv:3: expected" run "$P" --road "profile:file=$T/bad2.csv"
+check_fails step_no_partial 2 "unknown road" run "$P" --road nope -o "$T/partial.csv"
+check_no_file step_no_partial_file "$T/partial.csv"
+
+# Nonlinear run: reports the distance to the linearized run.
+if check_ok step_nonlinear step "$P" --nonlinear --set suspension.stiffness_cubic=2e6 --duration 1 --summary; then
+  if grep -q "largest difference to the linearized run" "$T/out" && grep -q "x_nl - x_lin" "$T/out"; then ok step_nonlinear_report
+  else notok step_nonlinear_report "$(head -c 300 "$T/out")"; fi
+fi
+check_fails bad_rtol 2 "--rtol '2': expected 0 < R < 1" step "$P" --nonlinear --rtol 2
