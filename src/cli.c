@@ -56,42 +56,44 @@ void cli_common_free(cli_common *c)
     c->sets = NULL;
 }
 
-static int take_value(int argc, char **argv, int *i, const char *opt, const char **val)
+int cli_option_value(int argc, char **argv, int *i, const char *const *names, size_t nnames,
+                     size_t *which, const char **value)
 {
     const char *a = argv[*i];
-    size_t len = strlen(opt);
-    if (strncmp(a, opt, len) == 0 && a[len] == '=') { /* --opt=value */
-        *val = a + len + 1;
-        return 0;
+    for (size_t k = 0; k < nnames; k++) {
+        size_t len = strlen(names[k]);
+        if (strncmp(a, names[k], len) != 0 || (a[len] != '\0' && a[len] != '='))
+            continue;
+        if (a[len] == '=') {
+            *value = a + len + 1;
+        } else if (*i + 1 < argc) {
+            *value = argv[++*i];
+        } else {
+            cli_usage_error("%s needs a value", names[k]);
+            return -2;
+        }
+        (*i)++;
+        *which = k;
+        return 1;
     }
-    if (*i + 1 >= argc) {
-        cli_usage_error("%s needs a value", opt);
-        return -2;
-    }
-    *val = argv[++*i];
     return 0;
-}
-
-static int is_opt(const char *a, const char *opt)
-{
-    size_t len = strlen(opt);
-    return strncmp(a, opt, len) == 0 && (a[len] == '\0' || a[len] == '=');
 }
 
 int cli_common_option(cli_common *c, int argc, char **argv, int *i)
 {
-    const char *a = argv[*i], *v = NULL;
-    if (is_opt(a, "--set")) {
-        if (take_value(argc, argv, i, "--set", &v) != 0)
-            return -2;
+    static const char *const names[] = {"--set", "--format", "-o", "--output"};
+    size_t k = 0;
+    const char *v = NULL;
+    int rc = cli_option_value(argc, argv, i, names, 4, &k, &v);
+    if (rc <= 0)
+        return rc;
+    if (k == 0) {
         const char **s = realloc(c->sets, (size_t)(c->nsets + 1) * sizeof *s);
         if (!s)
             return -2;
         c->sets = s;
         c->sets[c->nsets++] = v;
-    } else if (is_opt(a, "--format")) {
-        if (take_value(argc, argv, i, "--format", &v) != 0)
-            return -2;
+    } else if (k == 1) {
         if (strcmp(v, "text") == 0) c->format = CLI_TEXT;
         else if (strcmp(v, "csv") == 0) c->format = CLI_CSV;
         else if (strcmp(v, "json") == 0) c->format = CLI_JSON;
@@ -100,14 +102,9 @@ int cli_common_option(cli_common *c, int argc, char **argv, int *i)
             return -2;
         }
         c->format_given = 1;
-    } else if (strcmp(a, "-o") == 0 || is_opt(a, "--output")) {
-        if (take_value(argc, argv, i, strcmp(a, "-o") == 0 ? "-o" : "--output", &v) != 0)
-            return -2;
-        c->output = v;
     } else {
-        return 0;
+        c->output = v;
     }
-    (*i)++;
     return 1;
 }
 

@@ -52,6 +52,12 @@ void cli_common_free(cli_common *c);
  * not a common option; return -2 after printing a message for a bad value. */
 int cli_common_option(cli_common *c, int argc, char **argv, int *i);
 
+/* If argv[*i] is one of the nnames options `names` ("--opt V" or "--opt=V"),
+ * set *which to its index and *value to V, advance *i past both and return 1;
+ * return 0 if it is none of them; -2 after a message if V is missing. */
+int cli_option_value(int argc, char **argv, int *i, const char *const *names, size_t nnames,
+                     size_t *which, const char **value);
+
 /* Take a positional parameter file; a second one is an error (-2). */
 int cli_common_positional(cli_common *c, const char *arg);
 

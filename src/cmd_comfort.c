@@ -54,27 +54,6 @@ typedef struct comfort_cli {
     int points;
 } comfort_cli;
 
-static const char *opt_value(int argc, char **argv, int *i, const char *opt, int *bad)
-{
-    const char *a = argv[*i];
-    size_t len = strlen(opt);
-    if (strncmp(a, opt, len) != 0)
-        return NULL;
-    if (a[len] == '=') {
-        (*i)++;
-        return a + len + 1;
-    }
-    if (a[len] != '\0')
-        return NULL;
-    if (*i + 1 >= argc) {
-        cli_usage_error("%s needs a value", opt);
-        *bad = 1;
-        return NULL;
-    }
-    *i += 2;
-    return argv[*i - 1];
-}
-
 /* "FROM:TO:N" with 0 < FROM <= TO, N >= 1 (N == 1 needs FROM == TO). */
 static int parse_speeds(const char *v, comfort_cli *o)
 {
@@ -167,25 +146,21 @@ static int comfort_option(void *ctx, int argc, char **argv, int *i)
                                        "--speeds", "--speed", "--weighting", "--outputs",
                                        "--fmin", "--fmax", "--points"};
     comfort_cli *o = ctx;
-    for (size_t k = 0; k < sizeof opts / sizeof opts[0]; k++) {
-        int bad = 0;
-        const char *v = opt_value(argc, argv, i, opts[k], &bad);
-        if (bad)
-            return -2;
-        if (!v)
-            continue;
-        const char *opt = opts[k];
-        if (strcmp(opt, "--outputs") == 0) {
-            o->outputs = v;
-            return 1;
-        }
-        if (strncmp(opt, "--speed", 7) == 0)
-            return speed_option(o, opt, v);
-        if (strcmp(opt, "--road-case") != 0 && strncmp(opt, "--road", 6) == 0)
-            return road_option(o, opt, v);
-        return band_option(o, opt, v);
+    size_t k = 0;
+    const char *v = NULL;
+    int rc = cli_option_value(argc, argv, i, opts, sizeof opts / sizeof opts[0], &k, &v);
+    if (rc <= 0)
+        return rc;
+    const char *opt = opts[k];
+    if (strcmp(opt, "--outputs") == 0) {
+        o->outputs = v;
+        return 1;
     }
-    return 0;
+    if (strncmp(opt, "--speed", 7) == 0)
+        return speed_option(o, opt, v);
+    if (strcmp(opt, "--road-case") != 0 && strncmp(opt, "--road", 6) == 0)
+        return road_option(o, opt, v);
+    return band_option(o, opt, v);
 }
 
 /* ---- computation ---------------------------------------------------------- */

@@ -49,28 +49,6 @@ typedef struct frf_opts {
     int points, spacing, road_case, method, speed_given, deriv;
 } frf_opts;
 
-/* Value of option argv[*i] ("--opt V" or "--opt=V"); NULL if it is not opt. */
-static const char *opt_value(int argc, char **argv, int *i, const char *opt, int *bad)
-{
-    const char *a = argv[*i];
-    size_t len = strlen(opt);
-    if (strncmp(a, opt, len) != 0)
-        return NULL;
-    if (a[len] == '=') {
-        (*i)++;
-        return a + len + 1;
-    }
-    if (a[len] != '\0')
-        return NULL;
-    if (*i + 1 >= argc) {
-        cli_usage_error("%s needs a value", opt);
-        *bad = 1;
-        return NULL;
-    }
-    *i += 2;
-    return argv[*i - 1];
-}
-
 /* One option with its value v; 1 if taken, -2 after a message. */
 static int frf_set(frf_opts *o, const char *opt, const char *v)
 {
@@ -124,15 +102,10 @@ static int frf_option(void *ctx, int argc, char **argv, int *i)
     static const char *const opts[] = {"--outputs", "--fmin", "--fmax", "--points",
                                        "--speed", "--spacing", "--road-case", "--method",
                                        "--quantity"};
-    for (size_t k = 0; k < sizeof opts / sizeof opts[0]; k++) {
-        int bad = 0;
-        const char *v = opt_value(argc, argv, i, opts[k], &bad);
-        if (bad)
-            return -2;
-        if (v)
-            return frf_set(ctx, opts[k], v);
-    }
-    return 0;
+    size_t k = 0;
+    const char *v = NULL;
+    int rc = cli_option_value(argc, argv, i, opts, sizeof opts / sizeof opts[0], &k, &v);
+    return rc <= 0 ? rc : frf_set(ctx, opts[k], v);
 }
 
 /* Everything computed, ready to write. */

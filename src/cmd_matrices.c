@@ -25,22 +25,20 @@ typedef struct matrices_opts {
 
 static int matrices_option(void *ctx, int argc, char **argv, int *i)
 {
+    static const char *const names[] = {"--format", "--matrix"};
     matrices_opts *o = ctx;
-    const char *a = argv[*i];
-    if (strcmp(a, "--format") == 0 || strcmp(a, "--matrix") == 0) {
-        if (*i + 1 >= argc)
-            return cli_usage_error("%s needs a value", a), -2;
-        const char *v = argv[*i + 1];
-        if (strcmp(a, "--matrix") == 0)
-            o->one = v;
-        else if (strcmp(v, "mm") == 0 || strcmp(v, "csv") == 0)
-            o->csv = strcmp(v, "csv") == 0;
-        else
-            return cli_usage_error("--format '%s': expected mm or csv", v), -2;
-        *i += 2;
-        return 1;
-    }
-    return 0;
+    size_t k = 0;
+    const char *v = NULL;
+    int rc = cli_option_value(argc, argv, i, names, 2, &k, &v);
+    if (rc <= 0)
+        return rc;
+    if (k == 1)
+        o->one = v;
+    else if (strcmp(v, "mm") == 0 || strcmp(v, "csv") == 0)
+        o->csv = strcmp(v, "csv") == 0;
+    else
+        return cli_usage_error("--format '%s': expected mm or csv", v), -2;
+    return 1;
 }
 
 static const double *pick(const modal_model *m, const char *name, size_t *cols)

@@ -62,71 +62,59 @@ static int plot_option(void *ctx, int argc, char **argv, int *i)
     cli_plot_job *job = ctx;
     static const char *const names[] = { "--road", "--speed", "--speeds", "--run-road",
                                          "--vary", "--data", "--duration", "--tmax" };
-    const char *a = argv[*i];
-    for (size_t k = 0; k < sizeof names / sizeof names[0]; k++) {
-        size_t len = strlen(names[k]);
-        if (strncmp(a, names[k], len) != 0 || (a[len] != '\0' && a[len] != '='))
-            continue;
-        const char *v;
-        if (a[len] == '=') {
-            v = a + len + 1;
-        } else if (*i + 1 < argc) {
-            v = argv[++*i];
-        } else {
-            cli_usage_error("%s needs a value", names[k]);
+    size_t k = 0;
+    const char *v = NULL;
+    int rc = cli_option_value(argc, argv, i, names, sizeof names / sizeof names[0], &k, &v);
+    if (rc <= 0)
+        return rc;
+    double x;
+    switch (k) {
+    case 0:
+        if (modal_iso8608_class_gd(v) < 0 || strlen(v) != 1) {
+            cli_usage_error("--road '%s': expected an ISO 8608 road class A..H", v);
             return -2;
         }
-        (*i)++;
-        double x;
-        switch (k) {
-        case 0:
-            if (modal_iso8608_class_gd(v) < 0 || strlen(v) != 1) {
-                cli_usage_error("--road '%s': expected an ISO 8608 road class A..H", v);
-                return -2;
-            }
-            job->road = v;
-            break;
-        case 1:
-            if (cli_parse_double("--speed", v, &x) != 0)
-                return -2;
-            if (x <= 0) {
-                cli_usage_error("--speed '%s': expected a speed > 0 (m/s)", v);
-                return -2;
-            }
-            job->speed = v;
-            break;
-        case 2: job->speeds = v; break;
-        case 3: job->run_road = v; break;
-        case 4:
-            if (job->nvary == 2) {
-                cli_usage_error("--vary '%s': at most two --vary options", v);
-                return -2;
-            }
-            job->vary[job->nvary++] = v;
-            break;
-        case 5: job->data = v; break;
-        case 6:
-            if (cli_parse_double("--duration", v, &x) != 0)
-                return -2;
-            if (x <= 0) {
-                cli_usage_error("--duration '%s': expected a time > 0 (s)", v);
-                return -2;
-            }
-            job->duration = v;
-            break;
-        default:
-            if (cli_parse_double("--tmax", v, &x) != 0)
-                return -2;
-            if (x <= 0) {
-                cli_usage_error("--tmax '%s': expected a time > 0 (s)", v);
-                return -2;
-            }
-            job->tmax = v;
-            break;
+        job->road = v;
+        break;
+    case 1:
+        if (cli_parse_double("--speed", v, &x) != 0)
+            return -2;
+        if (x <= 0) {
+            cli_usage_error("--speed '%s': expected a speed > 0 (m/s)", v);
+            return -2;
         }
-        return 1;
+        job->speed = v;
+        break;
+    case 2: job->speeds = v; break;
+    case 3: job->run_road = v; break;
+    case 4:
+        if (job->nvary == 2) {
+            cli_usage_error("--vary '%s': at most two --vary options", v);
+            return -2;
+        }
+        job->vary[job->nvary++] = v;
+        break;
+    case 5: job->data = v; break;
+    case 6:
+        if (cli_parse_double("--duration", v, &x) != 0)
+            return -2;
+        if (x <= 0) {
+            cli_usage_error("--duration '%s': expected a time > 0 (s)", v);
+            return -2;
+        }
+        job->duration = v;
+        break;
+    default:
+        if (cli_parse_double("--tmax", v, &x) != 0)
+            return -2;
+        if (x <= 0) {
+            cli_usage_error("--tmax '%s': expected a time > 0 (s)", v);
+            return -2;
+        }
+        job->tmax = v;
+        break;
     }
-    return 0;
+    return 1;
 }
 
 int cli_plot_job_init(cli_plot_job *job, int argc, char **argv, const char *usage)
