@@ -78,7 +78,8 @@ const modal_param_def *modal_param_def_get(int id);
  * success *instance is 0 for the group value or 1..4 for an instance. */
 int modal_param_lookup(const char *name, int *instance);
 
-/* The valid name closest to `name` (edit distance), for "did you mean". */
+/* The valid name closest to `name` (edit distance), for "did you mean".
+ * The result lives in thread-local storage until the next call. */
 const char *modal_param_suggest(const char *name);
 
 typedef struct modal_params modal_params; /* opaque */

@@ -12,7 +12,7 @@
  *   ramp:height=H,length=L,time=T      linear rise of H over L, then level
  *   bump:height=H,length=L,time=T      half-cosine bump H (1 - cos(2 pi x/L))/2
  *   pothole:height=H,length=L,time=T   sharp-edged dip of depth H over L
- *   iso8608:class=C,seed=1,tracks=independent|same,nmin=0.011,nmax=2.83,w=2
+ *   iso8608:class=C,seed=1,tracks=same|independent,nmin=0.011,nmax=2.83,w=2
  *                                      random road synthesized with FFTW from
  *                                      the class PSD (modal_iso8608.h)
  *   profile:file=PATH                  measured profile, CSV "distance,elevation"

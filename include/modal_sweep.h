@@ -16,8 +16,10 @@
  *     |acceleration| over the heads.
  *
  * modal_sweep_run spreads options over a pool of POSIX threads (each worker
- * owns its workspaces and reuses them) and hands finished rows to a callback
- * in option order, from the calling thread.  The numbers do not depend on
+ * owns its workspaces and reuses them; a worker takes the next option under
+ * a mutex, at most 4 x threads + 4 options ahead of the last row delivered)
+ * and hands finished rows to a callback in option order, from the calling
+ * thread.  The numbers do not depend on
  * the number of threads: every option is computed by the same code on its
  * own data (OpenBLAS must run single-threaded inside the workers:
  * openblas_set_num_threads(1), as the command line does).
@@ -106,9 +108,25 @@ typedef struct modal_sweep_opts {
     double step_height;  /* m, default 0.3 */
     modal_sim_opts sim;  /* dt, duration, hold, propagator (speed is overwritten) */
     int nthreads;        /* workers; <= 0: the number of online processors */
+    char road_class[4];  /* "C" when gd0 is a class value, "" if custom */
+    int road_given;      /* 0 default, 1 after "road", 2 after "road-gd" */
 } modal_sweep_opts;
 
 void modal_sweep_opts_default(modal_sweep_opts *o);
+
+/* Set one option from its command-line spelling (name without "--"), the
+ * same as `modal comfort` where they overlap:
+ *   road A..H | road-gd G | road-w W | road-case same|independent |
+ *   speed V | weighting Wk..Wj|none | fmin F | fmax F | points N (odd) |
+ *   threads N | step-height H | step-duration T | dt H
+ * Returns MODAL_OK, 1 if `name` is not one of these (nothing changed), or
+ * MODAL_EINPUT with a message quoting the option and value (o unchanged).
+ * --road and --road-gd exclude each other. */
+int modal_sweep_opts_set(modal_sweep_opts *o, const char *name, const char *value,
+                         modal_error *err);
+
+/* The road as text for reports: "ISO 8608 class C" or "Gd(n0) = 2.56e-04 m^3, w = 2". */
+void modal_sweep_road_describe(const modal_sweep_opts *o, char *buf, size_t cap);
 
 /* Check gd0 > 0, finite waviness, speed >= 0, the comfort options, and with
  * the step run dt, duration > 0 and a finite step height.  MODAL_EINPUT. */
@@ -130,7 +148,8 @@ typedef struct modal_sweep_result {
 /* Criteria for "best": the result fields by name: "f_bounce_hz",
  * "f_seat_hz", "f_head_hz", "seat1_aw".."seat4_aw", "head1_aw".."head4_aw",
  * "seat_aw_max", "head_aw_max", "seat_aw_mean", "head_aw_mean",
- * "head_acc_peak".  lookup returns the id or -1. */
+ * "head_acc_peak", in this order (ids 0..ncriteria-1, head_acc_peak last).
+ * lookup returns the id or -1. */
 int modal_sweep_criterion_lookup(const char *name);
 const char *modal_sweep_criterion_name(int id);  /* NULL if out of range */
 int modal_sweep_ncriteria(void);

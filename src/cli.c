@@ -246,8 +246,11 @@ int cli_output_open(cli_output *o, const char *path)
 int cli_output_commit(cli_output *o)
 {
     if (!o->tmp) {
-        if (fflush(stdout) != 0)
+        if (fflush(stdout) != 0 || ferror(stdout)) {
+            fprintf(stderr, "modal: error: cannot write to standard output: %s\n",
+                    strerror(errno));
             return 1;
+        }
         return 0;
     }
     /* mkstemp makes 0600 files; an output file gets the usual 0666 & ~umask */

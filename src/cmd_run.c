@@ -60,7 +60,7 @@ const char cmd_run_usage[] =
     "  bump:height=0.1,length=1,time=0    half-cosine bump\n"
     "  pothole:height=0.1,length=1,time=0 sharp-edged dip of depth height\n"
     "     (shapes also take side=both|left|right)\n"
-    "  iso8608:class=C,seed=1,tracks=independent|same,nmin=0.011,nmax=2.83,w=2\n"
+    "  iso8608:class=C,seed=1,tracks=same|independent,nmin=0.011,nmax=2.83,w=2\n"
     "                                     random road of an ISO 8608 class\n"
     "  profile:file=PATH                  measured CSV distance,elevation[,right]\n"
     "                                     (m), resampled to time at the speed\n"

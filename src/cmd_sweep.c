@@ -1,12 +1,476 @@
-/* cmd_sweep.c - placeholder until the issue for `modal sweep` lands. */
+/* cmd_sweep.c - `modal sweep`: vary one or two parameters, evaluate modes and
+ * comfort of every option on a worker pool, stream the rows in order. */
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
 #include "cli.h"
 #include "cmds.h"
+#include "modal_iso2631.h"
+#include "modal_sweep.h"
 
-const char cmd_sweep_usage[] = "usage: modal sweep params.ini [options]\n(not built yet)\n";
+const char cmd_sweep_usage[] =
+    "usage: modal sweep params.ini --vary KEY=RANGE [--vary KEY=RANGE]\n"
+    "                   [--road A..H | --road-gd G [--road-w W]] [--speed V]\n"
+    "                   [--road-case same|independent] [--weighting W] [--fmin F]\n"
+    "                   [--fmax F] [--points N] [--with-step [--step-height H]\n"
+    "                   [--step-duration T] [--dt H]] [--minimize CRIT | --maximize CRIT]\n"
+    "                   [--threads N] [--shard I/N] [--format text|csv|json] [-o FILE]\n"
+    "                   [--set K=V]...\n"
+    "\n"
+    "Evaluate every option of a parameter sweep: the lowest body-bounce, seat and head\n"
+    "mode (undamped frequency), the ISO 2631-1 a_w at every seat and head on the road\n"
+    "(as `modal comfort`), and with --with-step the peak head acceleration of the\n"
+    "paper's step run.  Rows are written in option order as they finish.\n"
+    "\n"
+    "  --vary KEY=RANGE   any parameter (seat.stiffness, seat.2.damping, ...);\n"
+    "                     RANGE is START:STOP:COUNT (linear, ends included),\n"
+    "                     log:START:STOP:COUNT (geometric) or a list A,B,C.  Two\n"
+    "                     --vary give a grid (the first is the outer loop).\n"
+    "                     Every option is checked before any work starts.\n"
+    "  --speed V          m/s for every option (default: each option's vehicle.speed)\n"
+    "  --road, --road-gd, --road-w, --road-case, --weighting, --fmin, --fmax, --points\n"
+    "                     as in `modal comfort` (default class C, Wk, 0.5-80 Hz)\n"
+    "  --with-step        also the step run (0.3 m, 25 s at 1 ms by default)\n"
+    "  --minimize CRIT    mark the best option (default: --minimize head_aw_max);\n"
+    "                     CRIT is any result column: f_bounce_hz, f_seat_hz, f_head_hz,\n"
+    "                     seatN_aw, headN_aw, seat_aw_max, head_aw_max, seat_aw_mean,\n"
+    "                     head_aw_mean, head_acc_peak (needs --with-step)\n"
+    "  --threads N        worker threads (default: every core)\n"
+    "  --shard I/N        evaluate only the I-th of N equal parts (1 <= I <= N); the\n"
+    "                     shards' rows, concatenated in order, are the full sweep\n"
+    "\n"
+    "CSV: the varied keys, then f_bounce_hz,f_seat_hz,f_head_hz,seat1_aw,...,seat4_aw,\n"
+    "head1_aw,...,head4_aw,seat_aw_max,head_aw_max,seat_aw_mean,head_aw_mean\n"
+    "(,head_acc_peak with --with-step); frequencies in Hz, a_w in m/s^2, empty where\n"
+    "there is nothing (an empty seat).  The best option goes to stderr for CSV, into\n"
+    "the output for text and JSON.  A progress bar is shown on stderr when it is a\n"
+    "terminal.  Ctrl-C stops after the running options and leaves a valid output\n"
+    "of the finished rows (exit status 130).\n";
+
+typedef struct sweep_cli {
+    modal_sweep_axis axes[MODAL_SWEEP_MAXAXES];
+    size_t naxes;
+    modal_sweep_opts o;
+    const char *crit_name;
+    int maximize;
+    const char *shard;
+} sweep_cli;
+
+/* ---- options ------------------------------------------------------------- */
+
+/* "--name=value" or "--name value": the value, or NULL after an error. */
+static const char *option_value(int argc, char **argv, int *i, const char *name)
+{
+    const char *a = argv[*i];
+    const char *eq = strchr(a, '=');
+    if (eq)
+        return eq + 1;
+    if (*i + 1 >= argc) {
+        cli_usage_error("--%s needs a value", name);
+        return NULL;
+    }
+    return argv[++*i];
+}
+
+static int sweep_flag(sweep_cli *s, const char *name, const char *v)
+{
+    modal_error err;
+    modal_error_clear(&err);
+    if (strcmp(name, "vary") == 0) {
+        if (s->naxes == MODAL_SWEEP_MAXAXES) {
+            cli_usage_error("--vary %s: at most %d --vary options", v, MODAL_SWEEP_MAXAXES);
+            return -2;
+        }
+        if (modal_sweep_axis_parse(v, &s->axes[s->naxes], &err) != MODAL_OK) {
+            modal_sweep_axis_clear(&s->axes[s->naxes]);
+            cli_fail(&err, MODAL_EINPUT);
+            return -2;
+        }
+        s->naxes++;
+        return 1;
+    }
+    if (strcmp(name, "minimize") == 0 || strcmp(name, "maximize") == 0) {
+        s->crit_name = v;
+        s->maximize = name[1] == 'a';
+        return 1;
+    }
+    if (strcmp(name, "shard") == 0) {
+        s->shard = v;
+        return 1;
+    }
+    int st = modal_sweep_opts_set(&s->o, name, v, &err);
+    if (st == 1)
+        return 0;
+    if (st != MODAL_OK) {
+        cli_fail(&err, st);
+        return -2;
+    }
+    return 1;
+}
+
+static int sweep_option(void *ctx, int argc, char **argv, int *i)
+{
+    static const char *const names[] = {
+        "vary", "minimize", "maximize", "shard", "road", "road-gd", "road-w", "road-case",
+        "speed", "weighting", "fmin", "fmax", "points", "threads", "step-height",
+        "step-duration", "dt"};
+    sweep_cli *s = ctx;
+    const char *a = argv[*i];
+    if (strcmp(a, "--with-step") == 0) {
+        s->o.with_step = 1;
+        (*i)++;
+        return 1;
+    }
+    if (strncmp(a, "--", 2) != 0)
+        return 0;
+    for (size_t k = 0; k < sizeof names / sizeof names[0]; k++) {
+        size_t len = strlen(names[k]);
+        if (strncmp(a + 2, names[k], len) != 0 || (a[2 + len] != '\0' && a[2 + len] != '='))
+            continue;
+        const char *v = option_value(argc, argv, i, names[k]);
+        if (!v)
+            return -2;
+        int rc = sweep_flag(s, names[k], v);
+        if (rc > 0)
+            (*i)++;
+        return rc;
+    }
+    return 0;
+}
+
+/* ---- the rows -------------------------------------------------------------- */
+
+typedef struct writer {
+    FILE *f;
+    int format;
+    const sweep_cli *s;
+    int ncols;                /* result columns written (criteria 0..ncols-1) */
+    size_t done, total;
+    int progress;
+    int crit;
+    int maximize;
+    modal_sweep_result best;
+    int have_best;
+    size_t rows;
+} writer;
+
+static void put_num(FILE *f, double v, const char *fmt)
+{
+    if (isnan(v))
+        return;
+    fprintf(f, fmt, v);
+}
+
+static void csv_header(writer *w)
+{
+    for (size_t a = 0; a < w->s->naxes; a++)
+        fprintf(w->f, "%s,", w->s->axes[a].key);
+    for (int c = 0; c < w->ncols; c++)
+        fprintf(w->f, "%s%s", modal_sweep_criterion_name(c), c + 1 < w->ncols ? "," : "\n");
+}
+
+static void csv_row(writer *w, const modal_sweep_result *r)
+{
+    for (size_t a = 0; a < w->s->naxes; a++)
+        fprintf(w->f, "%.10g,", r->value[a]);
+    for (int c = 0; c < w->ncols; c++) {
+        put_num(w->f, modal_sweep_criterion_value(r, c), "%.10g");
+        fputs(c + 1 < w->ncols ? "," : "\n", w->f);
+    }
+}
+
+/* The text table shows the summary columns; CSV and JSON have every one. */
+static const char *const text_cols[] = {"f_bounce_hz", "f_seat_hz", "f_head_hz", "seat_aw_max",
+                                        "head_aw_max", "head_acc_peak"};
+
+static int text_ncols(const writer *w)
+{
+    return w->s->o.with_step ? 6 : 5;
+}
+
+static int key_width(const char *key)
+{
+    size_t n = strlen(key);
+    return n > 12 ? (int)n : 12;
+}
+
+static void text_row(writer *w, const modal_sweep_result *r)
+{
+    for (size_t a = 0; a < w->s->naxes; a++)
+        fprintf(w->f, "%*.6g  ", key_width(w->s->axes[a].key), r->value[a]);
+    for (int c = 0; c < text_ncols(w); c++) {
+        double v = modal_sweep_criterion_value(r, modal_sweep_criterion_lookup(text_cols[c]));
+        if (isnan(v))
+            fprintf(w->f, "%13s", "-");
+        else
+            fprintf(w->f, "%13.4f", v);
+    }
+    fputc('\n', w->f);
+}
+
+static void json_values(writer *w, const modal_sweep_result *r)
+{
+    fprintf(w->f, "{\"option\": %zu", r->index + 1);
+    for (size_t a = 0; a < w->s->naxes; a++)
+        fprintf(w->f, ", \"%s\": %.10g", w->s->axes[a].key, r->value[a]);
+    for (int c = 0; c < w->ncols; c++) {
+        double v = modal_sweep_criterion_value(r, c);
+        fprintf(w->f, ", \"%s\": ", modal_sweep_criterion_name(c));
+        if (isnan(v))
+            fputs("null", w->f);
+        else
+            fprintf(w->f, "%.10g", v);
+    }
+    fputc('}', w->f);
+}
+
+static volatile sig_atomic_t interrupted;
+
+static void on_sigint(int sig)
+{
+    (void)sig;
+    interrupted = 1;
+}
+
+static void track_best(writer *w, const modal_sweep_result *r)
+{
+    double v = modal_sweep_criterion_value(r, w->crit);
+    double bv = modal_sweep_criterion_value(&w->best, w->crit);
+    if (!isnan(v) && (!w->have_best || (w->maximize ? v > bv : v < bv))) {
+        w->best = *r;
+        w->have_best = 1;
+    }
+}
+
+static int on_row(void *ctx, const modal_sweep_result *r)
+{
+    writer *w = ctx;
+    if (w->format == CLI_CSV) {
+        csv_row(w, r);
+    } else if (w->format == CLI_JSON) {
+        fputs(w->rows ? ",\n  " : "\n  ", w->f);
+        json_values(w, r);
+    } else {
+        text_row(w, r);
+    }
+    fflush(w->f);
+    w->rows++;
+    track_best(w, r);
+    if (w->progress)
+        cli_progress("sweep", ++w->done, w->total);
+    return interrupted != 0;
+}
+
+/* ---- header and footer -------------------------------------------------------- */
+
+static void describe_run(const sweep_cli *s, char *buf, size_t cap)
+{
+    char road[96], speed[48];
+    modal_sweep_road_describe(&s->o, road, sizeof road);
+    if (s->o.speed > 0.0)
+        snprintf(speed, sizeof speed, "%g m/s", s->o.speed);
+    else
+        snprintf(speed, sizeof speed, "each option's vehicle.speed");
+    const modal_weighting_def *wd = modal_weighting_get(s->o.comfort.weighting);
+    snprintf(buf, cap, "road: %s, %s; speed: %s; ISO 2631-1 %s, %g-%g Hz", road,
+             s->o.comfort.road_case == 0 ? "same profile on both tracks" : "independent tracks",
+             speed, wd ? wd->name : "unweighted", s->o.comfort.fmin, s->o.comfort.fmax);
+}
+
+static void text_header(writer *w, const char *src, size_t first)
+{
+    char run[256];
+    describe_run(w->s, run, sizeof run);
+    fprintf(w->f, "modal sweep: %s, %zu option%s", src, w->total, w->total == 1 ? "" : "s");
+    if (w->s->shard)
+        fprintf(w->f, " (shard %s: options %zu-%zu)", w->s->shard, first + 1, first + w->total);
+    fprintf(w->f, "\n%s\nmodes: lowest undamped frequency (Hz); a_w: m/s^2 (max over "
+                  "seats/heads)%s\n\n",
+            run, w->s->o.with_step ? "; head_acc_peak: m/s^2 in the step run" : "");
+    for (size_t a = 0; a < w->s->naxes; a++)
+        fprintf(w->f, "%*s  ", key_width(w->s->axes[a].key), w->s->axes[a].key);
+    for (int c = 0; c < text_ncols(w); c++)
+        fprintf(w->f, "%13s", text_cols[c]);
+    fputc('\n', w->f);
+}
+
+static void json_str(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; *s; s++)
+        fprintf(f, (*s == '"' || *s == '\\') ? "\\%c" : "%c", *s);
+    fputc('"', f);
+}
+
+static void json_header(writer *w, const char *src, size_t first)
+{
+    char run[256];
+    describe_run(w->s, run, sizeof run);
+    fputs("{\"source\": ", w->f);
+    json_str(w->f, src);
+    fputs(", \"conditions\": ", w->f);
+    json_str(w->f, run);
+    fprintf(w->f, ", \"gd0_m3\": %.10g, \"waviness\": %.10g, \"speed\": ", w->s->o.gd0,
+            w->s->o.waviness);
+    if (w->s->o.speed > 0.0)
+        fprintf(w->f, "%.10g", w->s->o.speed);
+    else
+        fputs("null", w->f);
+    fputs(",\n \"varied\": [", w->f);
+    for (size_t a = 0; a < w->s->naxes; a++) {
+        fputs(a ? ", " : "", w->f);
+        json_str(w->f, w->s->axes[a].key);
+    }
+    fprintf(w->f, "], \"first_option\": %zu, \"options\": %zu,\n \"rows\": [", first + 1,
+            w->total);
+}
+
+static void best_text(writer *w, FILE *f, const char *prefix)
+{
+    const char *cname = modal_sweep_criterion_name(w->crit);
+    if (!w->have_best) {
+        fprintf(f, "%sbest: no option has a value of %s\n", prefix, cname);
+        return;
+    }
+    fprintf(f, "%sbest (%s %s): option %zu:", prefix, w->maximize ? "highest" : "lowest", cname,
+            w->best.index + 1);
+    for (size_t a = 0; a < w->s->naxes; a++)
+        fprintf(f, " %s=%.10g", w->s->axes[a].key, w->best.value[a]);
+    fprintf(f, ", %s = %.6g\n", cname, modal_sweep_criterion_value(&w->best, w->crit));
+}
+
+static void footer(writer *w, int stopped)
+{
+    if (w->format == CLI_JSON) {
+        fputs("\n ],\n \"criterion\": ", w->f);
+        json_str(w->f, modal_sweep_criterion_name(w->crit));
+        fprintf(w->f, ", \"goal\": \"%s\", \"best\": ", w->maximize ? "maximize" : "minimize");
+        if (w->have_best)
+            json_values(w, &w->best);
+        else
+            fputs("null", w->f);
+        fprintf(w->f, ",\n \"complete\": %s}\n", stopped ? "false" : "true");
+    } else if (w->format == CLI_TEXT) {
+        fputc('\n', w->f);
+        best_text(w, w->f, stopped ? "(interrupted) " : "");
+    } else {
+        best_text(w, stderr, "modal: ");
+    }
+    fflush(w->f);
+}
+
+/* ---- the command --------------------------------------------------------------- */
+
+static int check_setup(sweep_cli *s, const modal_params *p, writer *w, size_t *first,
+                       size_t *count)
+{
+    modal_error err;
+    modal_error_clear(&err);
+    if (s->naxes == 0)
+        return cli_usage_error("sweep: give at least one --vary KEY=RANGE, "
+                               "e.g. --vary seat.stiffness=8000:30000:23");
+    int st = modal_sweep_validate(p, s->axes, s->naxes, &err);
+    if (st == MODAL_OK)
+        st = modal_sweep_opts_check(&s->o, &err);
+    if (st != MODAL_OK)
+        return cli_fail(&err, st);
+    const char *cname = s->crit_name ? s->crit_name : "head_aw_max";
+    w->crit = modal_sweep_criterion_lookup(cname);
+    if (w->crit < 0)
+        return cli_usage_error("--%s '%s': unknown criterion (expected a result column such as "
+                               "head_aw_max, seat_aw_max, head1_aw, f_head_hz)",
+                               s->maximize ? "maximize" : "minimize", cname);
+    if (strcmp(cname, "head_acc_peak") == 0 && !s->o.with_step)
+        return cli_usage_error("--%s head_acc_peak needs --with-step",
+                               s->maximize ? "maximize" : "minimize");
+    w->maximize = s->maximize;
+    size_t total = modal_sweep_noptions(s->axes, s->naxes);
+    *first = 0;
+    *count = total;
+    if (s->shard) {
+        size_t i, n;
+        if (modal_sweep_shard_parse(s->shard, &i, &n, &err) != MODAL_OK)
+            return cli_fail(&err, MODAL_EINPUT);
+        modal_sweep_shard_range(total, i, n, first, count);
+    }
+    return 0;
+}
+
+/* Progress only when stderr is a terminal and the rows don't go to it too. */
+static int want_progress(const cli_common *c)
+{
+    if (!isatty(STDERR_FILENO))
+        return 0;
+    return c->output && strcmp(c->output, "-") != 0 ? 1 : !isatty(STDOUT_FILENO);
+}
+
+static int run_sweep(cli_common *c, sweep_cli *s, writer *w, size_t first, size_t count)
+{
+    cli_output out;
+    int rc = cli_output_open(&out, c->output);
+    if (rc != 0)
+        return rc;
+    const char *src = modal_params_source(c->params);
+    w->f = out.f;
+    w->total = count;
+    w->ncols = modal_sweep_ncriteria() - (s->o.with_step ? 0 : 1);
+    w->progress = want_progress(c);
+    if (w->format == CLI_CSV)
+        csv_header(w);
+    else if (w->format == CLI_JSON)
+        json_header(w, src, first);
+    else
+        text_header(w, src, first);
+    struct sigaction sa, old;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_sigint;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESTART;
+    interrupted = 0;
+    sigaction(SIGINT, &sa, &old);
+    modal_error err;
+    modal_error_clear(&err);
+    int st = modal_sweep_run(c->params, s->axes, s->naxes, first, count, &s->o, on_row, w,
+                             &interrupted, &err);
+    sigaction(SIGINT, &old, NULL);
+    if (w->progress && w->done < w->total)
+        fputc('\n', stderr);
+    if (st != MODAL_OK && st != MODAL_EINTERRUPTED) {
+        cli_output_abort(&out);
+        return cli_fail(&err, st);
+    }
+    footer(w, st == MODAL_EINTERRUPTED);
+    rc = cli_output_commit(&out);
+    if (rc == 0 && st == MODAL_EINTERRUPTED) {
+        fprintf(stderr, "modal: sweep interrupted: %zu of %zu options written\n", w->rows,
+                w->total);
+        rc = 130;
+    }
+    return rc;
+}
 
 int cmd_sweep(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
-    return cli_usage_error("'sweep' is not built yet");
+    cli_common c;
+    sweep_cli s;
+    memset(&s, 0, sizeof s);
+    modal_sweep_opts_default(&s.o);
+    writer w;
+    memset(&w, 0, sizeof w);
+    w.s = &s;
+    size_t first = 0, count = 0;
+    int rc = cli_parse(&c, argc, argv, cmd_sweep_usage, sweep_option, &s);
+    if (rc == 0)
+        rc = check_setup(&s, c.params, &w, &first, &count);
+    w.format = c.format;
+    if (rc == 0)
+        rc = run_sweep(&c, &s, &w, first, count);
+    for (size_t a = 0; a < s.naxes; a++)
+        modal_sweep_axis_clear(&s.axes[a]);
+    cli_common_free(&c);
+    return rc;
 }

@@ -136,7 +136,7 @@ static size_t edit_distance(const char *a, const char *b)
 
 const char *modal_param_suggest(const char *name)
 {
-    static char best_name[96];
+    static _Thread_local char best_name[96]; /* one per thread: sweeps run in threads */
     size_t best = (size_t)-1;
     for (int id = 0; id < MODAL_NPARAMS; id++) {
         const modal_param_def *d = modal_param_def_get(id);

@@ -637,7 +637,9 @@ modal_road *modal_road_parse(const char *spec, double speed, double length, moda
         return NULL;
     }
     spec_vals v = {.height = 0.3, .length = 0.0, .time = 0.0, .nmin = 0.011, .nmax = 2.83,
-                   .w = 2.0, .cls = "C", .seed = 1, .independent = 1, .side = 0, .file = NULL};
+                   .w = 2.0, .cls = "C", .seed = 1, .independent = 0, .side = 0, .file = NULL};
+    /* tracks=same by default, as in modal comfort and modal frf, so the two
+     * domains agree unless the user asks for independent tracks in both */
     if (kind == MODAL_ROAD_BUMP || kind == MODAL_ROAD_POTHOLE) {
         v.height = 0.1;
         v.length = 1.0;

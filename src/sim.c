@@ -540,8 +540,13 @@ int modal_sim_run(modal_sim *s, const modal_road *road, modal_sim_sample_fn fn, 
     double *band = malloc(s->nout * sizeof(double));
     if (!band)
         return modal_error_set(err, MODAL_ENOMEM, "sim: out of memory");
+    double largest = 0.0;
     for (size_t i = 0; i < s->nout; i++)
-        band[i] = 0.02 * sum[i].peak[0];
+        largest = fmax(largest, sum[i].peak[0]);
+    /* a channel that only carries rounding noise (roll on equal tracks) is
+     * settled from the start: its "peak" says nothing about the motion */
+    for (size_t i = 0; i < s->nout; i++)
+        band[i] = sum[i].peak[0] <= 1e-9 * largest ? INFINITY : 0.02 * sum[i].peak[0];
     run_ctx rc2 = {NULL, NULL, sum, band, 0};
     st = run_pass(s, road, &rc2, err);
     free(band);

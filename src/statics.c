@@ -64,16 +64,25 @@ static double residual(const modal_model *m, const double *q, statics_ws *w, int
     return sqrt(s);
 }
 
-/* Is J positive definite?  (Cholesky of a copy in dq-sized scratch.) */
+/* Is J positive definite, and not singular to rounding?  Cholesky succeeds on
+ * a singular stiffness (a free body) with a pivot of rounding size, so a pivot
+ * below FREE_BODY_RTOL of the largest diagonal entry counts as zero: the same
+ * scale at which modes.c calls a mode rigid.  1: yes, 0: no, -1: no memory. */
+#define FREE_BODY_RTOL 1e-9
 static int positive_definite(const double *J, size_t n)
 {
-    double *c = malloc(n * n * sizeof *c);
+    double *c = malloc(n * n * sizeof *c), dmax = 0.0;
     if (!c)
         return -1;
     memcpy(c, J, n * n * sizeof *c);
+    for (size_t i = 0; i < n; i++)
+        dmax = fmax(dmax, J[i + n * i]);
     lapack_int info = LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'L', (lapack_int)n, c, (lapack_int)n);
+    int pd = info == 0 && dmax > 0.0;
+    for (size_t i = 0; pd && i < n; i++)
+        pd = c[i + n * i] * c[i + n * i] > FREE_BODY_RTOL * dmax;
     free(c);
-    return info == 0;
+    return pd;
 }
 
 static int newton(modal_model *m, statics_ws *w, double fnorm, modal_error *err)

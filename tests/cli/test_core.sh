@@ -115,3 +115,15 @@ check_fails softening_collapse 2 "unstable|singular" modes "$T/collapse.ini"
 # the shipped parameter file is exactly the paper's vehicle as `modal defaults` writes it
 run_modal defaults
 cmp -s "$T/out" "$DATA/params.ini" && ok params_ini_is_paper || notok params_ini_is_paper "data/params.ini differs from modal defaults"
+
+# a spring set to 0 leaves a free body: warning and rigid-body modes, never a failure
+for k in seat.stiffness suspension.stiffness occupant.cushion_stiffness occupant.back_head_stiffness; do
+  check_ok "free_body_$k" modes "$P" --format csv --set "$k=0"
+  grep -q 'free body' "$T/err" && [ "$(grep -c '^[0-9]*,0,' "$T/out")" -ge 3 ] && ok "free_body_${k}_rigid_modes" || notok "free_body_${k}_rigid_modes" "$(head -c 300 "$T/err")"
+done
+
+# a full disk is an error with a message, not a silent truncation
+if [ -w /dev/full ]; then
+  "$MODAL" modes "$P" > /dev/full 2>"$T/err"; rc=$?
+  [ "$rc" -eq 1 ] && grep -q 'cannot write to standard output' "$T/err" && ok stdout_full || notok stdout_full "status $rc: $(cat "$T/err")"
+fi

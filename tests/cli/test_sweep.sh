@@ -1,0 +1,139 @@
+#!/bin/sh
+# CLI tests of `modal sweep`: bad input stops before any work (status 2 and a
+# message, no output file), output formats, and shards whose union is the
+# full sweep.
+. "$(dirname "$0")/lib.sh"
+P="$DATA/params.ini"
+
+# json_ok FILE PYEXPR GREP ROWS: FILE parses as JSON and PYEXPR holds for it
+# (d); without python3, FILE has the GREP line and ROWS "option" objects.
+json_ok() {
+    if [ -x /usr/bin/python3 ]; then
+        /usr/bin/python3 -c "import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if ($2) else 1)" "$1" 2>/dev/null
+    else
+        grep -q "$3" "$1" && [ "$(grep -c '{"option": ' "$1")" -ge "$4" ]
+    fi
+}
+
+# ---- bad input: status 2, a message naming the problem, nothing written ----
+check_fails sweep_no_vary 2 "give at least one --vary" sweep "$P"
+check_fails sweep_unknown_key 2 "unknown parameter 'seat.stifness'.*did you mean 'seat.stiffness'" \
+    sweep "$P" --vary seat.stifness=8000:30000:3 -o "$T/bad.csv"
+check_no_file sweep_unknown_key_no_file "$T/bad.csv"
+check_fails sweep_negative_stiffness 2 "option 1 \(seat.stiffness=-1000\).*seat.stiffness" \
+    sweep "$P" --vary seat.stiffness=-1000:5000:3 -o "$T/bad.csv"
+check_no_file sweep_negative_no_file "$T/bad.csv"
+check_fails sweep_negative_in_grid 2 "option 2 \(seat.stiffness=1000, suspension.damping=-1\)" \
+    sweep "$P" --vary seat.stiffness=1000,2000 --vary suspension.damping=5,-1
+check_fails sweep_range_two_fields 2 "range '1000:2000'.*start:stop:count" \
+    sweep "$P" --vary seat.stiffness=1000:2000
+check_fails sweep_range_bad_count 2 "range '1000:2000:x'.*count" \
+    sweep "$P" --vary seat.stiffness=1000:2000:x
+check_fails sweep_range_count_one 2 "range '1000:2000:1'" \
+    sweep "$P" --vary seat.stiffness=1000:2000:1
+check_fails sweep_range_bad_number 2 "range '1e3,abc'.*'abc' is not a finite number" \
+    sweep "$P" --vary seat.stiffness=1e3,abc
+check_fails sweep_log_nonpositive 2 "log range needs start > 0" \
+    sweep "$P" --vary seat.stiffness=log:0:100:3
+check_fails sweep_vary_no_equals 2 "expected KEY=RANGE" sweep "$P" --vary seat.stiffness
+check_fails sweep_vary_twice_same 2 "seat.stiffness given twice" \
+    sweep "$P" --vary seat.stiffness=1,2 --vary seat.stiffness=3,4
+check_fails sweep_three_vary 2 "at most 2 --vary" \
+    sweep "$P" --vary seat.stiffness=1,2 --vary seat.damping=3,4 --vary seat.mass=5,6
+for s in 0/4 5/4 1-4 x/2 2 1/0; do
+    check_fails "sweep_bad_shard_$s" 2 "--shard '$s': expected I/N" \
+        sweep "$P" --vary seat.stiffness=1000:2000:3 --shard "$s" -o "$T/bad.csv"
+done
+check_no_file sweep_bad_shard_no_file "$T/bad.csv"
+check_fails sweep_bad_criterion 2 "--minimize 'comfort': unknown criterion" \
+    sweep "$P" --vary seat.stiffness=1000:2000:3 --minimize comfort
+check_fails sweep_step_criterion 2 "head_acc_peak needs --with-step" \
+    sweep "$P" --vary seat.stiffness=1000:2000:3 --minimize head_acc_peak
+check_fails sweep_bad_road 2 "--road 'Q': unknown ISO 8608 road class" \
+    sweep "$P" --vary seat.stiffness=1000:2000:3 --road Q
+check_fails sweep_bad_speed 2 "--speed '0'" sweep "$P" --vary seat.stiffness=1000:2000:3 --speed 0
+check_fails sweep_road_and_gd 2 "--road and --road-gd" \
+    sweep "$P" --vary seat.stiffness=1000:2000:3 --road D --road-gd 1e-4
+
+# ---- output -------------------------------------------------------------------
+if check_ok sweep_csv sweep "$P" --vary seat.stiffness=8000:30000:5 --format csv -o "$T/full.csv"; then
+    head -1 "$T/full.csv" > "$T/head"
+    echo "seat.stiffness,f_bounce_hz,f_seat_hz,f_head_hz,seat1_aw,seat2_aw,seat3_aw,seat4_aw,head1_aw,head2_aw,head3_aw,head4_aw,seat_aw_max,head_aw_max,seat_aw_mean,head_aw_mean" > "$T/want"
+    if cmp -s "$T/head" "$T/want"; then ok sweep_csv_header; else notok sweep_csv_header "$(cat "$T/head")"; fi
+    n=$(($(wc -l < "$T/full.csv") - 1))
+    if [ "$n" -eq 5 ]; then ok sweep_csv_rows; else notok sweep_csv_rows "$n rows, want 5"; fi
+    first=$(sed -n 2p "$T/full.csv" | cut -d, -f1); last=$(sed -n 6p "$T/full.csv" | cut -d, -f1)
+    if [ "$first" = 8000 ] && [ "$last" = 30000 ]; then ok sweep_csv_ends; else notok sweep_csv_ends "$first .. $last"; fi
+    if grep -q "best (lowest head_aw_max): option 1: seat.stiffness=8000" "$T/err"; then
+        ok sweep_csv_best_on_stderr; else notok sweep_csv_best_on_stderr "$(cat "$T/err")"; fi
+fi
+
+# One option equal to the paper's seat: a_w as `modal comfort` gives it.
+if check_ok sweep_one_option sweep "$P" --vary seat.stiffness=15000 --format csv -o "$T/one.csv" &&
+   check_ok sweep_comfort_ref comfort "$P" --road C --format csv -o "$T/comfort.csv"; then
+    want=$(grep '^head2,' "$T/comfort.csv" | cut -d, -f2)
+    got=$(sed -n 2p "$T/one.csv" | cut -d, -f10)
+    if awk -v a="$got" -v b="$want" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= 1e-9 * b) }'; then
+        ok sweep_matches_comfort; else notok sweep_matches_comfort "head2 a_w $got vs comfort $want"; fi
+fi
+
+# Shards: their rows, concatenated in order, are the full sweep's rows.
+: > "$T/union.csv"
+for i in 1 2 3; do
+    if check_ok "sweep_shard_$i" sweep "$P" --vary seat.stiffness=8000:30000:5 --format csv \
+        --shard "$i/3" -o "$T/shard$i.csv"; then
+        if [ "$i" -eq 1 ]; then cat "$T/shard$i.csv" >> "$T/union.csv"; else tail -n +2 "$T/shard$i.csv" >> "$T/union.csv"; fi
+    fi
+done
+csv_compare sweep_shards_union "$T/union.csv" "$T/full.csv" 0 0
+if cmp -s "$T/union.csv" "$T/full.csv"; then ok sweep_shards_union_bytes; else notok sweep_shards_union_bytes "differ"; fi
+
+# Threads: one worker gives the same bytes as two.
+if check_ok sweep_one_thread sweep "$P" --vary seat.stiffness=8000:30000:5 --format csv --threads 1 -o "$T/t1.csv"; then
+    if cmp -s "$T/t1.csv" "$T/full.csv"; then ok sweep_threads_identical; else notok sweep_threads_identical "differ"; fi
+fi
+
+# A grid, text and JSON.
+if check_ok sweep_grid_text sweep "$P" --vary seat.stiffness=10000,20000 --vary seat.damping=100,300 --speed 15; then
+    if grep -q "best (lowest head_aw_max): option [1-4]: seat.stiffness=[0-9]* seat.damping=[0-9]*" "$T/out" &&
+       [ "$(grep -c '^ *[12]0000 ' "$T/out")" -eq 4 ]; then
+        ok sweep_grid_text_rows; else notok sweep_grid_text_rows "$(head -c 600 "$T/out")"; fi
+fi
+if check_ok sweep_json sweep "$P" --vary seat.damping=100,300 --format json --with-step --step-duration 2; then
+    if json_ok "$T/out" 'len(d["rows"]) == 2 and d["complete"] and d["best"]["head_acc_peak"] > 0' \
+        '"complete": true' 2; then
+        ok sweep_json_valid; else notok sweep_json_valid "$(head -c 300 "$T/out")"; fi
+fi
+# no progress bar when stderr is not a terminal
+if check_ok sweep_no_progress sweep "$P" --vary seat.damping=100,300 -o "$T/np.txt"; then
+    if grep -q "sweep \[" "$T/err"; then notok sweep_no_progress_quiet "progress on a pipe"; else ok sweep_no_progress_quiet; fi
+fi
+
+# Ctrl-C: the output holds the finished rows, a valid CSV, exit status 130.
+"$MODAL" sweep "$P" --vary seat.stiffness=8000:30000:200000 --format csv -o "$T/int.csv" 2>"$T/int.err" &
+pid=$!
+# wait (at most 20 s) until some rows are in the temporary file, then Ctrl-C
+for _ in $(seq 1 200); do
+    tmp=$(ls "$T"/int.csv.tmp.* 2>/dev/null | head -1)
+    [ -n "$tmp" ] && [ "$(wc -l < "$tmp")" -gt 3 ] && break
+    sleep 0.1
+done
+kill -INT "$pid"
+# it stops after the options in progress (milliseconds); never let it run on
+for _ in $(seq 1 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+kill -KILL "$pid" 2>/dev/null
+wait "$pid"
+rc=$?
+if [ "$rc" -eq 130 ] && [ -f "$T/int.csv" ] && grep -q "sweep interrupted" "$T/int.err"; then
+    rows=$(($(wc -l < "$T/int.csv") - 1))
+    bad=$(awk -F, 'NR > 1 && NF != 16' "$T/int.csv" | wc -l)
+    if [ "$rows" -gt 0 ] && [ "$rows" -lt 200000 ] && [ "$bad" -eq 0 ] &&
+       head -1 "$T/int.csv" | grep -q '^seat.stiffness,f_bounce_hz'; then
+        ok sweep_sigint_valid_csv
+    else
+        notok sweep_sigint_valid_csv "$rows rows, $bad malformed"
+    fi
+else
+    notok sweep_sigint_valid_csv "status $rc; $(head -c 200 "$T/int.err")"
+fi
+ls "$T"/int.csv.tmp.* >/dev/null 2>&1 && notok sweep_sigint_no_tmp "temporary file left" || ok sweep_sigint_no_tmp
