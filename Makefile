@@ -28,7 +28,7 @@ HDRS := $(wildcard include/*.h src/*.h tests/*.h)
 SAN_BUILD := $(BUILD)/san
 SAN_OPT := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined
 
-.PHONY: all build deps run test unit cli-test san-test bench plots fuzz install uninstall clean
+.PHONY: all build deps run test unit cli-test bench plots fuzz install uninstall clean FORCE
 
 all: deps
 	@$(MAKE) --no-print-directory build
@@ -55,6 +55,14 @@ $(BUILD)/tests/%: tests/%.c $(BUILD)/libmodal.a $(HDRS)
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(XCFLAGS) $(shell pkg-config --cflags cmocka) -o $@ $< \
 	    $(BUILD)/libmodal.a $(LDLIBS) $(shell pkg-config --libs cmocka)
+
+# The installed data directory is compiled into cli_plot.o: rebuild it when
+# PREFIX or DATADIR change (the stamp is rewritten only when its text differs).
+$(BUILD)/datadir.stamp: FORCE
+	@mkdir -p $(@D)
+	@echo '$(DATADIR)' | cmp -s - $@ || echo '$(DATADIR)' > $@
+$(BUILD)/obj/cli_plot.o: $(BUILD)/datadir.stamp
+FORCE:
 
 run: deps
 	@$(MAKE) --no-print-directory build
@@ -88,7 +96,8 @@ plots: all
 	./$(BUILD)/modal plot all data/params.ini -o plots/out
 
 FUZZ_SECONDS ?= 60
-fuzz: deps
+fuzz:
+	@sh tools/deps.sh fuzz
 	@mkdir -p $(BUILD)/fuzz
 	clang $(CPPFLAGS) -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined $(PKG_CFLAGS) \
 	    -o $(BUILD)/fuzz/fuzz_params tests/fuzz/fuzz_params.c $(LIB_SRC) $(LDLIBS)

@@ -162,9 +162,11 @@ int cli_plot_scripts(const char *exe, char *buf, size_t size)
     snprintf(buf, size, "%s/plots", MODAL_DATADIR);
     if (is_script_dir(buf))
         return 0;
-    return cli_usage_error("cannot find the gnuplot scripts: looked in %s/../plots, %s/plots "
-                           "and %s/plots; set MODAL_PLOTS to the plots/ directory of the "
-                           "modal sources", dir, dir, MODAL_DATADIR);
+    /* an installation fault, not bad input: exit status 1 */
+    fprintf(stderr, "modal: error: cannot find the gnuplot scripts: looked in %s/../plots, "
+                    "%s/plots and %s/plots; set MODAL_PLOTS to the plots/ directory of the "
+                    "modal sources, or run `make install`\n", dir, dir, MODAL_DATADIR);
+    return 1;
 }
 
 int cli_plot_have_gnuplot(void)

@@ -339,27 +339,44 @@ typedef struct load_ctx {
     const char *text;
 } load_ctx;
 
-static void next_line(load_ctx *c, const char *chunk)
+static int check_section(load_ctx *c, const char *section, size_t *base, int *inst);
+
+/* Bookkeeping for each chunk the reader hands to inih: line numbers, and at
+ * the start of a line, leading white space removed (inih would take an
+ * indented line for a continuation of the previous value) and a [section]
+ * header checked at once, so that an unknown section is an error even when no
+ * key follows it.  Returns the chunk, or NULL to stop parsing after an error. */
+static char *next_line(load_ctx *c, char *chunk)
 {
-    if (c->line_done) {
-        c->line++;
-        const char *s = chunk;
-        while (*s == ' ' || *s == '\t')
-            s++;
-        if (*s == '[')
-            c->section_line = c->line;
-    }
+    int at_start = c->line_done;
     size_t n = strlen(chunk);
     c->line_done = n > 0 && chunk[n - 1] == '\n';
+    if (!at_start)
+        return chunk;
+    c->line++;
+    size_t skip = strspn(chunk, " \t");
+    memmove(chunk, chunk + skip, n - skip + 1);
+    char *close = chunk[0] == '[' ? strchr(chunk, ']') : NULL;
+    if (!close)
+        return chunk;
+    c->section_line = c->line;
+    char name[64];
+    size_t base = 0;
+    int inst = 0;
+    snprintf(name, sizeof name, "%.*s", (int)(close - chunk - 1), chunk + 1);
+    if (check_section(c, name, &base, &inst) != 0) {
+        c->failed = 1;
+        c->fail_line = c->line;
+        return NULL;
+    }
+    return chunk;
 }
 
 static char *file_reader(char *buf, int size, void *stream)
 {
     load_ctx *c = stream;
     char *r = fgets(buf, size, c->f);
-    if (r)
-        next_line(c, r);
-    return r;
+    return r ? next_line(c, r) : NULL;
 }
 
 static char *string_reader(char *buf, int size, void *stream)
@@ -375,8 +392,27 @@ static char *string_reader(char *buf, int size, void *stream)
     }
     buf[i] = '\0';
     c->text += i;
-    next_line(c, buf);
-    return buf;
+    return next_line(c, buf);
+}
+
+/* Is `section` a known [section] or [section.N]?  0, or -1 with the error set. */
+static int check_section(load_ctx *c, const char *section, size_t *base, int *inst)
+{
+    int scope = parse_section(section, base, inst) == 0 ? scope_of_section(section, *base) : -1;
+    if (scope < 0) {
+        char sec[64];
+        snprintf(sec, sizeof sec, "%.*s", (int)*base, section);
+        modal_error_set(c->err, MODAL_EINPUT, "%s:%d: unknown section [%s] (did you mean [%s]?)",
+                        c->name, c->section_line, section, suggest_section(sec));
+        return -1;
+    }
+    if (*inst > 0 && scope == MODAL_SCOPE_GLOBAL) {
+        modal_error_set(c->err, MODAL_EINPUT, "%s:%d: section [%s]: [%.*s] has no per-instance "
+                        "values (use [%.*s])", c->name, c->section_line, section, (int)*base,
+                        section, (int)*base, section);
+        return -1;
+    }
+    return 0;
 }
 
 static int handler(void *user, const char *section, const char *key, const char *text)
@@ -393,20 +429,8 @@ static int handler(void *user, const char *section, const char *key, const char 
                         "(start with a header such as [seat])", c->name, c->line, key);
         return 0;
     }
-    int scope = parse_section(section, &base, &inst) == 0 ? scope_of_section(section, base) : -1;
-    if (scope < 0) {
-        char sec[64];
-        snprintf(sec, sizeof sec, "%.*s", (int)base, section);
-        modal_error_set(c->err, MODAL_EINPUT, "%s:%d: unknown section [%s] (did you mean [%s]?)",
-                        c->name, c->section_line, section, suggest_section(sec));
+    if (check_section(c, section, &base, &inst) != 0)
         return 0;
-    }
-    if (inst > 0 && scope == MODAL_SCOPE_GLOBAL) {
-        modal_error_set(c->err, MODAL_EINPUT, "%s:%d: section [%s]: [%.*s] has no per-instance "
-                        "values (use [%.*s])", c->name, c->section_line, section, (int)base, section,
-                        (int)base, section);
-        return 0;
-    }
     int id = find_key(section, base, key);
     if (id < 0) {
         modal_error_set(c->err, MODAL_EINPUT, "%s:%d: unknown key '%s' in [%s] (did you mean '%s'?)",

@@ -119,6 +119,23 @@ static int newton(modal_model *m, statics_ws *w, double fnorm, modal_error *err)
                            NEWTON_MAX_IT, rn);
 }
 
+/* Name the first spring whose tangent stiffness is not positive. */
+static int unstable(const modal_model *m, modal_error *err)
+{
+    const char *name = "a softening cubic spring";
+    for (size_t k = 0; k < m->nelem; k++) {
+        const modal_element *e = &m->elems[k];
+        double x = modal_element_deflection(e, m->q_static);
+        if (e->k + 3.0 * e->k_cubic * x * x <= 0.0) {
+            name = e->name;
+            break;
+        }
+    }
+    return modal_error_set(err, MODAL_EINPUT,
+                           "static equilibrium under gravity is unstable: %s (negative "
+                           "*_stiffness_cubic) cannot carry its load", name);
+}
+
 int modal_model_solve_statics(modal_model *m, modal_error *err)
 {
     size_t n = m->n;
@@ -149,9 +166,7 @@ int modal_model_solve_statics(modal_model *m, modal_error *err)
         goto cleanup;
     residual(m, m->q_static, &w, 1);
     if (positive_definite(w.J, n) != 1) {
-        status = modal_error_set(err, MODAL_EINPUT,
-                                 "static equilibrium under gravity is unstable: a softening cubic "
-                                 "spring (negative *_stiffness_cubic) has lost its stiffness");
+        status = unstable(m, err);
         goto cleanup;
     }
 linearise:

@@ -201,8 +201,10 @@ static void test_softening_collapse_is_reported(void **state)
     assert_int_equal(modal_params_assign(p, "seat.stiffness_cubic=-1e7", &err), MODAL_OK);
     modal_model *m = modal_model_create(p, &err);
     assert_null(m);
-    assert_true(err.status != MODAL_OK);
-    assert_true(strlen(err.msg) > 10);
+    /* 15000 x - 1e7 x^3 peaks at 224 N < 1681 N of seat and occupant: no
+     * stable equilibrium; the message names the spring */
+    assert_int_equal(err.status, MODAL_EINPUT);
+    assert_non_null(strstr(err.msg, "static equilibrium under gravity is unstable: seat1"));
     modal_params_destroy(p);
 }
 

@@ -94,8 +94,22 @@ static void test_bad_files_name_line_and_key(void **state)
     modal_params_destroy(load("[body]\nmass = 0\n", MODAL_EINPUT, "t.ini:2: body.mass = 0: expected a finite number > 0"));
     modal_params_destroy(load("[occupant.3]\nhead_mass = -5\n", MODAL_EINPUT, "t.ini:2: occupant.3.head_mass = -5"));
     modal_params_destroy(load("[suspension]\ndamping = -1\n", MODAL_EINPUT, "expected a finite number >= 0"));
+    /* an unknown section is an error even with no key under it */
+    modal_params_destroy(load("[seat]\nmass = 90\n[sea]\n", MODAL_EINPUT,
+                              "t.ini:3: unknown section [sea] (did you mean [seat]?)"));
+    modal_params_destroy(load("[seat.9]\n", MODAL_EINPUT, "t.ini:1: unknown section [seat.9]"));
     /* cubic coefficients may be negative (softening) */
     modal_params_destroy(load("[suspension]\nstiffness_cubic = -1e3\n", MODAL_OK, NULL));
+}
+
+/* Indented lines are ordinary lines, not continuations of the previous value. */
+static void test_indented_lines(void **state)
+{
+    (void)state;
+    modal_params *p = load("  [seat]\n    mass = 80\n\tstiffness = 14000 ; tabbed\n", MODAL_OK, NULL);
+    assert_close(modal_params_value(p, MODAL_P_SEAT_MASS, 1), 80.0, 0);
+    assert_close(modal_params_value(p, MODAL_P_SEAT_K, 1), 14000.0, 0);
+    modal_params_destroy(p);
 }
 
 static void test_assign_messages(void **state)
@@ -176,6 +190,7 @@ int main(void)
         cmocka_unit_test(test_required_keys_exist),
         cmocka_unit_test(test_group_and_instance_values),
         cmocka_unit_test(test_bad_files_name_line_and_key),
+        cmocka_unit_test(test_indented_lines),
         cmocka_unit_test(test_assign_messages),
         cmocka_unit_test(test_missing_file),
         cmocka_unit_test(test_write_round_trip),

@@ -110,7 +110,7 @@ check_fails unknown_option 2 "unknown option '--frobnicate'" modes "$P" --frobni
 check_fails two_files 2 "unexpected argument" modes "$P" "$P"
 check_fails output_dir_missing 2 "cannot write output file '/nonexistent/dir/x.csv'" modes "$P" -o /nonexistent/dir/x.csv
 printf '[seat]\nstiffness_cubic = -1e7\n' > "$T/collapse.ini"
-check_fails softening_collapse 2 "unstable|singular" modes "$T/collapse.ini"
+check_fails softening_collapse 2 "static equilibrium under gravity is unstable: seat1" modes "$T/collapse.ini"
 
 # the shipped parameter file is exactly the paper's vehicle as `modal defaults` writes it
 run_modal defaults
@@ -127,3 +127,7 @@ if [ -w /dev/full ]; then
   "$MODAL" modes "$P" > /dev/full 2>"$T/err"; rc=$?
   [ "$rc" -eq 1 ] && grep -q 'cannot write to standard output' "$T/err" && ok stdout_full || notok stdout_full "status $rc: $(cat "$T/err")"
 fi
+
+# an unknown section is refused even when no key follows it
+printf '[seat]\nmass = 90\n[sea]\n' > "$T/empty_sec.ini"
+check_fails empty_unknown_section 2 "empty_sec.ini:3: unknown section \[sea\] \(did you mean \[seat\]\?\)" modes "$T/empty_sec.ini"

@@ -28,6 +28,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         abort(); /* every error must explain itself */
     if (status == MODAL_OK) {
         modal_model *m = modal_model_create(p, &err);
+        if (!m && err.msg[0] == '\0')
+            abort(); /* a refused model must say why */
         if (m) {
             modal_modes *md = modal_modes_create_undamped(m, &err);
             modal_modes_destroy(md);
