@@ -353,6 +353,12 @@ static void test_paper_dt_independent(void **st)
     compare_runs(&a, &b, 2, 1e-9, "dt vs dt/2 (ZOH)");
     rec_free(&a);
     rec_free(&b);
+    /* the modal propagator (the default) must be just as exact */
+    paper_step(m, 1e-3, 1.5, MODAL_PROP_MODAL, MODAL_HOLD_FOH, &a);
+    paper_step(m, 5e-4, 1.5, MODAL_PROP_MODAL, MODAL_HOLD_FOH, &b);
+    compare_runs(&a, &b, 2, 1e-9, "dt vs dt/2 (FOH, modal)");
+    rec_free(&a);
+    rec_free(&b);
     modal_model_destroy(m);
 }
 
