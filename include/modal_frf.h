@@ -29,6 +29,54 @@
  *   modal_frf_direct  the reference: per frequency, LAPACKE_zgesv of
  *                       (K - w^2 M + i w C) X = (K_t + i w C_t) D(w) P.
  *                     O(n^3) per frequency.
+ *
+ * Accuracy of the modal method: it agrees with the direct solve to
+ * the workspace's rtol (default MODAL_FRF_RTOL = 1e-8, modal_frf_ws_set_rtol)
+ * relative per output, frequency and input.  The modal sum H_o = sum_j R_oj(w)
+ * cancels: at high frequency its terms fall like 1/w or slower while a
+ * head's response falls like 1/w^6 (the leading Laurent terms of
+ * sum_j R_j/(iw - l_j) cancel analytically, six of them for a head), and
+ * fast overdamped occupant modes (|l| up to ~1700 1/s) carry large residues
+ * of opposite sign.  Its error grows with the cancellation factor
+ *     kappa_o(w) = sum_j |R_oj(w)| / |H_o(w)|,
+ * and on the paper's vehicle it reaches 2e-5 at 180 Hz without a remedy.
+ * Better residues do not remove this (measured against a quad-precision
+ * solve, 0.1-200 Hz): rows of V^-1 from dgeev's left eigenvectors
+ * normalised by w_j^H v_j are 10-10^4x worse than the V^-1 of modal_modes
+ * (independently normalised residues no longer satisfy sum_j R_oj = 0 to
+ * rounding), the symmetric normalisation v^T (2 l M + C) v worse still, and
+ * left vectors of a scaled state [q; q'/w0] within 3x either way; the
+ * error is set by kappa, which is a property of the sum.  So each call
+ * estimates the error as 30 u kappa (u = 2^-53; kappa from a real GEMM of
+ * |re| + |im| values: a bound within 2x) for every output and input at
+ * every frequency, and recomputes the frequencies where it exceeds rtol by
+ * a direct solve.  The gain 30 is calibrated: with it the worst relative
+ * error is 2e-9, a 5x margin under 1e-8 (quad-precision reference, both road
+ * cases, all DOFs, 0.1-200 Hz, also at 5 m/s and with other seat and cushion
+ * damping); a gain of 100 gives 6e-10 with ~40 % more fallbacks, 1000 gives
+ * 7e-11.
+ * An exact zero (roll under one profile on a mirror-symmetric car) does not
+ * trigger the fallback: its modal terms are rounding noise as small as the
+ * value itself, so kappa stays moderate; it comes out as noise of ~1e-13 of
+ * the largest response, as from the direct solve.
+ * The fallback solve eliminates each wheel and occupant (the components of
+ * the coupling graph without the body DOFs) onto the body DOFs with small
+ * LAPACKE_zgesv calls and solves the Schur complement on the body (the
+ * dense zgesv if a block is singular): ~5 us a frequency against ~14 us for
+ * the dense solve, and within 3e-13 of a quad-precision solve.
+ * Cost on the paper's vehicle, 2000 log-spaced frequencies 0.1-100 Hz, 11
+ * named outputs, one OpenBLAS thread: 128 frequencies fall back (the highest
+ * ones); 1.76 ms per call (min of 300), of which the modal sum with the
+ * estimate is 1.1 ms.  Independent tracks: 164, 2.9 ms.  On 0.1-200 Hz:
+ * 298 / 330 (same / independent).  modal_comfort sets rtol 1e-6, which
+ * leaves few fallbacks.
+ * modal_frf_fallbacks tells how many frequencies a call handed over.
+ * Limit of the reference itself: a response that nearly cancels in the
+ * physics is as hard for the direct solves; the roll of a car made
+ * asymmetric by an empty seat, under one profile, comes out of both direct
+ * solves (and so of the modal method) to 2e-8 relative below 100 Hz and
+ * 1e-7 at 200 Hz against a quad-precision solve.
+ *
  * Both accept f = 0 (lin grids).  The modal method needs modes created with
  * modal_modes_create (damped part present) from the same model.
  *
@@ -70,6 +118,8 @@ typedef struct modal_frf_spec {
                              tau_r(v) = road_delay[r] * model->speed / v) */
 } modal_frf_spec;
 
+#define MODAL_FRF_RTOL 1e-8   /* the contract: modal = direct to 1e-8 */
+
 /* ---- frequency grids ------------------------------------------------- */
 
 enum modal_spacing { MODAL_SPACING_LOG = 0, MODAL_SPACING_LIN = 1, MODAL_SPACING_THIRD = 2 };
@@ -105,6 +155,12 @@ typedef struct modal_frf_ws modal_frf_ws; /* opaque */
 modal_frf_ws *modal_frf_ws_create(size_t n, size_t nout);
 void modal_frf_ws_destroy(modal_frf_ws *ws); /* NULL is a no-op */
 
+/* Relative accuracy modal_frf_modal holds with this workspace (default
+ * MODAL_FRF_RTOL).  A larger value lets fewer frequencies fall back to the
+ * direct solve, e.g. for a comfort integral that needs 1e-6 at most.
+ * MODAL_EINPUT unless rtol is finite and > 0. */
+int modal_frf_ws_set_rtol(modal_frf_ws *ws, double rtol, modal_error *err);
+
 /* Complex response at nf frequencies f_hz (Hz, >= 0) into
  *     H[(k * nout + o) * ninputs + t]     k frequency, o output, t input
  * (so for MODAL_ROAD_SAME simply H[k * nout + o]).
@@ -121,6 +177,10 @@ int modal_frf_modal(const modal_model *m, const modal_modes *md, const modal_frf
  * MODAL_ESINGULAR if the dynamic stiffness is singular at some frequency. */
 int modal_frf_direct(const modal_model *m, const modal_frf_spec *spec, const double *f_hz,
                      size_t nf, double complex *H, modal_frf_ws *ws, modal_error *err);
+
+/* Number of frequencies of the last modal_frf_modal call on ws that the
+ * cancellation check handed to the direct solve (0 for NULL). */
+size_t modal_frf_fallbacks(const modal_frf_ws *ws);
 
 /* ---- named outputs ------------------------------------------------------- */
 

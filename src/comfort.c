@@ -168,6 +168,12 @@ modal_comfort_ws *modal_comfort_ws_create(size_t n, size_t nloc, const modal_com
         modal_comfort_ws_destroy(ws);
         return NULL;
     }
+    /* a_w is an integral reported to 4 digits: the response needs 1e-6, not
+     * the 1e-8 default, which saves most direct-solve fallbacks (modal_frf.h) */
+    if (modal_frf_ws_set_rtol(ws->frf, 1e-6, NULL) != MODAL_OK) {
+        modal_comfort_ws_destroy(ws);
+        return NULL;
+    }
     make_grid(ws);
     return ws;
 }

@@ -12,10 +12,16 @@
  * complex reciprocal per mode, and the sum over modes for all
  * outputs is one cblas_zgemm per block of frequencies.  The delay enters
  * exactly as the phase factor; nothing is approximated.
+ *
+ * Cancellation check (modal_frf.h, "Accuracy").  A second, real GEMM of
+ * |Vq| |Y| gives sum_j |R_oj| per output; a frequency where some output
+ * cancels beyond the rtol budget (1e-8) is solved directly instead, by block
+ * elimination of the wheels and occupants onto the body (direct_sub).
  */
 #include "modal_frf.h"
 
 #include <cblas.h>
+#include <float.h>
 #include <lapacke.h>
 #include <math.h>
 #include <stdio.h>
@@ -26,6 +32,15 @@
 #define FRF_BLOCK 64      /* frequencies per zgemm */
 #define MAX_COLS MODAL_NROAD /* (input, delay) groups: at most one per wheel */
 #define LANES 4           /* mode loops run in fixed blocks of 4 so that they vectorize */
+#define UNIT_ROUNDOFF (DBL_EPSILON / 2.0)
+/* Fallback rule (modal_frf.h): the modal value of output o at a frequency is
+ * trusted if FRF_ERR_GAIN * u * kappa <= rtol, kappa = sum_j |R_oj| / |H_o|.
+ * FRF_ERR_GAIN is calibrated against a quad-precision solve of the paper's
+ * vehicle (the residues from V, V^-1 carry errors above u, so a gain of 1
+ * would not do): with 30 the worst error is 2e-9 for rtol 1e-8, a 5x margin
+ * (100: 6e-10, but ~40 % more fallbacks and the 2000-point response misses
+ * its 2 ms budget).  tests/test_frf.c holds the result to rtol. */
+#define FRF_ERR_GAIN 30.0
 
 struct modal_frf_ws {
     size_t n, nout, ns;      /* capacity: DOFs, outputs, states 2n */
@@ -39,6 +54,20 @@ struct modal_frf_ws {
     double *ar, *ai;         /* ns accumulators of one modal coordinate */
     double *pr, *pi;         /* ns, 1 / (i w - l_j) */
     double complex *Vq;      /* nout x ns rows of V for the outputs */
+    double *vqa;             /* nout x ns, |re| + |im| of Vq */
+    double *ya;              /* ns x (FRF_BLOCK * 2), |re| + |im| of Y */
+    double *xa;              /* nout x (FRF_BLOCK * 2): sum_j |R_oj|, within 2x */
+    size_t nfallback;        /* frequencies of the last modal call solved directly */
+    double rtol;             /* accuracy the modal call holds (modal_frf_ws_set_rtol) */
+    /* substructured direct solve of the fallback (sub_plan, direct_sub) */
+    int *perm;               /* n: DOFs by component, the separator (body) last */
+    size_t *cstart;          /* n + 1: component c is perm[cstart[c] .. cstart[c+1]) */
+    size_t ncomp, nsep;      /* components; separator DOFs perm[n - nsep ..] */
+    double complex *Zb;      /* n x n: one component block */
+    double complex *Rb;      /* n x (n + 2): its right-hand sides [Z_cS | b_c] */
+    double complex *Xs;      /* n x n: Z_cc^-1 Z_cS by DOF row */
+    double complex *ys;      /* n x 2: Z_cc^-1 b_c by DOF row */
+    double complex *Sb;      /* n x n: Schur complement on the separator */
     double complex *Y;       /* ns x (FRF_BLOCK * 2) modal coordinates */
     double complex *X;       /* nout x (FRF_BLOCK * 2) responses */
     double complex *Z;       /* n x n dynamic stiffness (direct) */
@@ -200,6 +229,7 @@ modal_frf_ws *modal_frf_ws_create(size_t n, size_t nout)
     size_t ns = 2 * n, nb = 2 * FRF_BLOCK, nsp = (ns + LANES - 1) / LANES * LANES;
     ws->n = n;
     ws->nout = nout;
+    ws->rtol = MODAL_FRF_RTOL;
     ws->ns = ns;
     ws->nsp = nsp;
     ws->Mc = malloc(n * n * sizeof *ws->Mc);
@@ -215,18 +245,40 @@ modal_frf_ws *modal_frf_ws_create(size_t n, size_t nout)
     ws->pr = malloc(nsp * sizeof *ws->pr);
     ws->pi = malloc(nsp * sizeof *ws->pi);
     ws->Vq = malloc(nout * ns * sizeof *ws->Vq);
+    ws->vqa = malloc(nout * ns * sizeof *ws->vqa);
+    ws->ya = malloc(ns * nb * sizeof *ws->ya);
+    ws->xa = malloc(nout * nb * sizeof *ws->xa);
     ws->Y = malloc(ns * nb * sizeof *ws->Y);
     ws->X = malloc(nout * nb * sizeof *ws->X);
     ws->Z = malloc(n * n * sizeof *ws->Z);
     ws->R = malloc(n * 2 * sizeof *ws->R);
     ws->ipiv = malloc(n * sizeof *ws->ipiv);
+    ws->perm = malloc(n * sizeof *ws->perm);
+    ws->cstart = malloc((n + 1) * sizeof *ws->cstart);
+    ws->Zb = malloc(n * n * sizeof *ws->Zb);
+    ws->Rb = malloc(n * (n + 2) * sizeof *ws->Rb);
+    ws->Xs = malloc(n * n * sizeof *ws->Xs);
+    ws->ys = malloc(n * 2 * sizeof *ws->ys);
+    ws->Sb = malloc(n * n * sizeof *ws->Sb);
     if (!ws->Mc || !ws->F || !ws->G0 || !ws->G1 || !ws->gr || !ws->gi || !ws->lr || !ws->li ||
-        !ws->ar || !ws->ai || !ws->pr || !ws->pi || !ws->Vq || !ws->Y || !ws->X || !ws->Z ||
-        !ws->R || !ws->ipiv) {
+        !ws->ar || !ws->ai || !ws->pr || !ws->pi || !ws->Vq || !ws->vqa || !ws->ya || !ws->xa ||
+        !ws->Y || !ws->X || !ws->Z || !ws->R || !ws->ipiv || !ws->perm || !ws->cstart ||
+        !ws->Zb || !ws->Rb || !ws->Xs || !ws->ys || !ws->Sb) {
         modal_frf_ws_destroy(ws);
         return NULL;
     }
     return ws;
+}
+
+int modal_frf_ws_set_rtol(modal_frf_ws *ws, double rtol, modal_error *err)
+{
+    if (!ws)
+        return modal_error_set(err, MODAL_EINPUT, "frf: missing workspace");
+    if (!isfinite(rtol) || !(rtol > 0.0))
+        return modal_error_set(err, MODAL_EINPUT, "frf: rtol must be finite and > 0, got %g",
+                               rtol);
+    ws->rtol = rtol;
+    return MODAL_OK;
 }
 
 void modal_frf_ws_destroy(modal_frf_ws *ws)
@@ -246,11 +298,21 @@ void modal_frf_ws_destroy(modal_frf_ws *ws)
     free(ws->pr);
     free(ws->pi);
     free(ws->Vq);
+    free(ws->vqa);
+    free(ws->ya);
+    free(ws->xa);
     free(ws->Y);
     free(ws->X);
     free(ws->Z);
     free(ws->R);
     free(ws->ipiv);
+    free(ws->perm);
+    free(ws->cstart);
+    free(ws->Zb);
+    free(ws->Rb);
+    free(ws->Xs);
+    free(ws->ys);
+    free(ws->Sb);
     free(ws);
 }
 
@@ -361,8 +423,11 @@ static void project_modes(const modal_model *m, const modal_modes *md, const mod
         }
     }
     for (size_t j = 0; j < ns; j++)
-        for (size_t o = 0; o < nout; o++)
-            ws->Vq[o + nout * j] = md->V[(size_t)spec->out_dof[o] + ns * j];
+        for (size_t o = 0; o < nout; o++) {
+            double complex v = md->V[(size_t)spec->out_dof[o] + ns * j];
+            ws->Vq[o + nout * j] = v;
+            ws->vqa[o + nout * j] = fabs(creal(v)) + fabs(cimag(v));
+        }
     /* Split real/imaginary copies for the per-frequency loop, padded to
      * nsp with modes of zero input (pole -1, never singular): plain real
      * arithmetic in fixed blocks vectorizes and avoids the NaN checks of C
@@ -417,6 +482,19 @@ static void accumulate(const modal_frf_ws *ws, size_t c, double er, double ei, d
         }
 }
 
+/* y_j = a_j p_j interleaved (re, im) and |re| + |im| of it. */
+static void store_coords(const double *restrict ar, const double *restrict ai,
+                         const double *restrict pr, const double *restrict pi, size_t ns,
+                         double *restrict y, double *restrict ya)
+{
+    for (size_t j = 0; j < ns; j++) {
+        double yr = ar[j] * pr[j] - ai[j] * pi[j], yi = ar[j] * pi[j] + ai[j] * pr[j];
+        y[2 * j] = yr;
+        y[2 * j + 1] = yi;
+        ya[j] = fabs(yr) + fabs(yi);
+    }
+}
+
 /* Modal coordinates for nb frequencies into Y (ns x nb*ninp):
  *     y_j = sum_c (G0_jc + i w G1_jc) e^{-i w tau_c} / (i w - l_j). */
 static int modal_coords(const frf_cols *cols, const double *f_hz, size_t nb, modal_frf_ws *ws,
@@ -439,12 +517,256 @@ static int modal_coords(const frf_cols *cols, const double *f_hz, size_t nb, mod
                 double er = cos(w * cols->tau[c]), ei = -sin(w * cols->tau[c]);
                 accumulate(ws, c, er, ei, -w * ei, w * er, ar, ai);
             }
-            double *y = (double *)(ws->Y + ns * (k * ninp + t)); /* C11 6.2.5p13: re, im */
-            for (size_t j = 0; j < ns; j++) {
-                y[2 * j] = ar[j] * pr[j] - ai[j] * pi[j];
-                y[2 * j + 1] = ar[j] * pi[j] + ai[j] * pr[j];
-            }
+            double *restrict y = (double *)(ws->Y + ns * (k * ninp + t)); /* C11 6.2.5p13 */
+            store_coords(ar, ai, pr, pi, ns, y, ws->ya + ns * (k * ninp + t));
         }
+    }
+    return MODAL_OK;
+}
+
+/* ---- direct solve ------------------------------------------------------ */
+
+/* H at one frequency by LAPACKE_zgesv of (K - w^2 M + i w C) X = (K_t + i w C_t) D(w) P
+ * into Hk[o * ninp + t]. */
+static int direct_one(const modal_model *m, const modal_frf_spec *spec, const frf_cols *cols,
+                      double f_hz, double complex *Hk, modal_frf_ws *ws, modal_error *err)
+{
+    const double *tau = spec->delay ? spec->delay : m->road_delay;
+    size_t n = m->n, nout = spec->nout, ninp = cols->ninp;
+    double w = TWO_PI * f_hz;
+    for (size_t i = 0; i < n * n; i++)
+        ws->Z[i] = (m->K[i] - w * w * m->M[i]) + I * (w * m->C[i]);
+    memset(ws->R, 0, n * ninp * sizeof *ws->R);
+    for (int r = 0; r < MODAL_NROAD; r++) {
+        double complex e = cexp(-I * w * tau[r]);
+        double complex *rhs = ws->R + n * (size_t)cols->input[cols->col_of_wheel[r]];
+        for (size_t i = 0; i < n; i++)
+            rhs[i] += (m->Kt[i + n * (size_t)r] + I * w * m->Ct[i + n * (size_t)r]) * e;
+    }
+    lapack_int info = LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)ninp, ws->Z,
+                                    (lapack_int)n, ws->ipiv, ws->R, (lapack_int)n);
+    if (info > 0)
+        return modal_error_set(err, MODAL_ESINGULAR, "frf: dynamic stiffness singular at %g Hz",
+                               f_hz);
+    if (info < 0)
+        return modal_error_lapack(err, "LAPACKE_zgesv", (int)info);
+    double complex d = deriv_factor(spec->deriv, w);
+    for (size_t o = 0; o < nout; o++)
+        for (size_t t = 0; t < ninp; t++)
+            Hk[o * ninp + t] = d * ws->R[(size_t)spec->out_dof[o] + n * t];
+    return MODAL_OK;
+}
+
+int modal_frf_direct(const modal_model *m, const modal_frf_spec *spec, const double *f_hz,
+                     size_t nf, double complex *H, modal_frf_ws *ws, modal_error *err)
+{
+    int st = check_spec(m, spec, f_hz, nf, H, ws, err);
+    if (st != MODAL_OK)
+        return st;
+    frf_cols cols;
+    make_cols(m, spec, &cols);
+    for (size_t k = 0; k < nf && st == MODAL_OK; k++)
+        st = direct_one(m, spec, &cols, f_hz[k], H + k * spec->nout * cols.ninp, ws, err);
+    return st;
+}
+
+/* ---- substructured direct solve (the fallback) --------------------------- */
+
+static int is_separator(const modal_model *m, size_t i)
+{
+    int g = m->dofs[i].group;
+    return g == MODAL_G_BOUNCE || g == MODAL_G_PITCH || g == MODAL_G_ROLL;
+}
+
+static int coupled(const modal_model *m, size_t i, size_t j)
+{
+    size_t n = m->n;
+    return m->K[i + n * j] != 0.0 || m->C[i + n * j] != 0.0 || m->M[i + n * j] != 0.0;
+}
+
+/* Components of the DOFs outside the body (wheels, occupants) in the
+ * coupling graph of M, C, K: with the body DOFs last, Z is block-arrow
+ * shaped.  Labels by repeated relaxation (n is small, once per call). */
+static void sub_plan(const modal_model *m, modal_frf_ws *ws)
+{
+    size_t n = m->n, k = 0;
+    int *label = (int *)ws->ipiv; /* scratch, n ints */
+    for (size_t i = 0; i < n; i++)
+        label[i] = is_separator(m, i) ? -1 : (int)i;
+    for (int changed = 1; changed;) {
+        changed = 0;
+        for (size_t i = 0; i < n; i++)
+            for (size_t j = 0; j < n; j++)
+                if (label[i] >= 0 && label[j] >= 0 && label[j] < label[i] && coupled(m, i, j)) {
+                    label[i] = label[j];
+                    changed = 1;
+                }
+    }
+    ws->ncomp = 0;
+    for (size_t r = 0; r < n; r++) { /* a component is named by its smallest DOF */
+        if (label[r] != (int)r)
+            continue;
+        ws->cstart[ws->ncomp++] = k;
+        for (size_t i = 0; i < n; i++)
+            if (label[i] == (int)r)
+                ws->perm[k++] = (int)i;
+    }
+    ws->cstart[ws->ncomp] = k;
+    ws->nsep = n - k;
+    for (size_t i = 0; i < n; i++)
+        if (label[i] < 0)
+            ws->perm[k++] = (int)i;
+}
+
+static inline double complex zdyn(const modal_model *m, double w, size_t i, size_t j)
+{
+    size_t ij = i + m->n * j;
+    return (m->K[ij] - w * w * m->M[ij]) + I * (w * m->C[ij]);
+}
+
+/* Eliminate component c: Xs, ys rows of its DOFs.  1 if its block is
+ * singular at this frequency. */
+static int sub_component(const modal_model *m, size_t c, double w, size_t ninp, modal_frf_ws *ws)
+{
+    size_t n = m->n, c0 = ws->cstart[c], nc = ws->cstart[c + 1] - c0, nsep = ws->nsep;
+    const int *d = ws->perm + c0, *sep = ws->perm + (n - nsep);
+    for (size_t b = 0; b < nc; b++)
+        for (size_t a = 0; a < nc; a++)
+            ws->Zb[a + nc * b] = zdyn(m, w, (size_t)d[a], (size_t)d[b]);
+    for (size_t a = 0; a < nc; a++) {
+        for (size_t q = 0; q < nsep; q++)
+            ws->Rb[a + nc * q] = zdyn(m, w, (size_t)d[a], (size_t)sep[q]);
+        for (size_t t = 0; t < ninp; t++)
+            ws->Rb[a + nc * (nsep + t)] = ws->R[(size_t)d[a] + n * t];
+    }
+    lapack_int info = LAPACKE_zgesv_work(LAPACK_COL_MAJOR, (lapack_int)nc,
+                                         (lapack_int)(nsep + ninp), ws->Zb, (lapack_int)nc,
+                                         ws->ipiv, ws->Rb, (lapack_int)nc);
+    if (info != 0)
+        return 1;
+    for (size_t a = 0; a < nc; a++) {
+        for (size_t q = 0; q < nsep; q++)
+            ws->Xs[(size_t)d[a] + n * q] = ws->Rb[a + nc * q];
+        for (size_t t = 0; t < ninp; t++)
+            ws->ys[(size_t)d[a] + n * t] = ws->Rb[a + nc * (nsep + t)];
+    }
+    return 0;
+}
+
+/* The same solve as direct_one by block elimination: each component
+ * (wheel, occupant) is eliminated onto the body DOFs with its own small
+ * LAPACKE_zgesv, then the Schur complement on the body is solved.  Each
+ * pivot block is a physical subsystem's dynamic stiffness (at the
+ * frequencies that reach here dominated by -w^2 M), and the result agrees
+ * with a quad-precision solve to 3e-13 relative per DOF.  Cost ~5 us
+ * against ~14 us for the dense 39 x 39 solve.  1 if a block or the Schur
+ * complement is singular: the caller then uses the dense solve. */
+static int direct_sub(const modal_model *m, const modal_frf_spec *spec, const frf_cols *cols,
+                      double f_hz, double complex *Hk, modal_frf_ws *ws)
+{
+    const double *tau = spec->delay ? spec->delay : m->road_delay;
+    size_t n = m->n, nout = spec->nout, ninp = cols->ninp, nsep = ws->nsep;
+    const int *sep = ws->perm + (n - nsep);
+    double w = TWO_PI * f_hz;
+    memset(ws->R, 0, n * ninp * sizeof *ws->R);
+    for (int r = 0; r < MODAL_NROAD; r++) {
+        double complex e = cexp(-I * w * tau[r]);
+        double complex *rhs = ws->R + n * (size_t)cols->input[cols->col_of_wheel[r]];
+        for (size_t i = 0; i < n; i++)
+            rhs[i] += (m->Kt[i + n * (size_t)r] + I * w * m->Ct[i + n * (size_t)r]) * e;
+    }
+    for (size_t c = 0; c < ws->ncomp; c++)
+        if (sub_component(m, c, w, ninp, ws))
+            return 1;
+    double complex *xs = ws->Rb; /* nsep x ninp: body right-hand side, then solution */
+    for (size_t p = 0; p < nsep; p++) {
+        for (size_t q = 0; q < nsep; q++)
+            ws->Sb[p + nsep * q] = zdyn(m, w, (size_t)sep[p], (size_t)sep[q]);
+        for (size_t t = 0; t < ninp; t++)
+            xs[p + nsep * t] = ws->R[(size_t)sep[p] + n * t];
+        for (size_t a = 0; a < n - nsep; a++) {
+            size_t i = (size_t)ws->perm[a];
+            double complex z = zdyn(m, w, (size_t)sep[p], i);
+            if (z == 0.0)
+                continue;
+            for (size_t q = 0; q < nsep; q++)
+                ws->Sb[p + nsep * q] -= z * ws->Xs[i + n * q];
+            for (size_t t = 0; t < ninp; t++)
+                xs[p + nsep * t] -= z * ws->ys[i + n * t];
+        }
+    }
+    if (nsep > 0 && LAPACKE_zgesv_work(LAPACK_COL_MAJOR, (lapack_int)nsep, (lapack_int)ninp, ws->Sb,
+                                  (lapack_int)nsep, ws->ipiv, xs, (lapack_int)nsep) != 0)
+        return 1;
+    double complex d = deriv_factor(spec->deriv, w);
+    for (size_t o = 0; o < nout; o++) {
+        size_t i = (size_t)spec->out_dof[o];
+        for (size_t t = 0; t < ninp; t++) {
+            double complex x;
+            if (is_separator(m, i)) {
+                size_t p = 0;
+                while ((size_t)sep[p] != i)
+                    p++;
+                x = xs[p + nsep * t];
+            } else {
+                x = ws->ys[i + n * t];
+                for (size_t q = 0; q < nsep; q++)
+                    x -= ws->Xs[i + n * q] * xs[q + nsep * t];
+            }
+            Hk[o * ninp + t] = d * x;
+        }
+    }
+    return 0;
+}
+
+/* ---- modal superposition with the cancellation check ------------------- */
+
+/* 1 if some output of column k of the block (X, xa) cancels too much for
+ * the modal sum to hold rtol (rule at FRF_ERR_GAIN).  An exact zero (roll
+ * under one profile on a mirror-symmetric car) does not trigger it: its
+ * terms are rounding noise of the same size as its value. */
+static int cancels(const modal_frf_ws *ws, size_t nout, size_t ninp, size_t k, double rtol)
+{
+    for (size_t c = k * ninp; c < (k + 1) * ninp; c++)
+        for (size_t o = 0; o < nout; o++) {
+            /* in squares: no hypot in the per-frequency loop */
+            double complex x = ws->X[o + nout * c];
+            double h2 = creal(x) * creal(x) + cimag(x) * cimag(x), a = ws->xa[o + nout * c];
+            double est = FRF_ERR_GAIN * UNIT_ROUNDOFF * a;
+            if (est * est > rtol * rtol * h2)
+                return 1;
+        }
+    return 0;
+}
+
+/* One block of nb frequencies starting at f_hz into H (rows of the block). */
+static int modal_block(const modal_model *m, const modal_frf_spec *spec, const frf_cols *cols,
+                       const double *f_hz, size_t nb, double complex *H, modal_frf_ws *ws,
+                       modal_error *err)
+{
+    size_t ns = 2 * m->n, nout = spec->nout, ninp = cols->ninp;
+    const double complex one = 1.0, zero = 0.0;
+    int st = modal_coords(cols, f_hz, nb, ws, ns, err);
+    if (st != MODAL_OK)
+        return st;
+    /* X = Vq Y: outputs x (frequency, input); xa = |Vq| |Y| bounds sum_j |R_oj| */
+    cblas_zgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)nout, (int)(nb * ninp), (int)ns,
+                &one, ws->Vq, (int)nout, ws->Y, (int)ns, &zero, ws->X, (int)nout);
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)nout, (int)(nb * ninp), (int)ns,
+                1.0, ws->vqa, (int)nout, ws->ya, (int)ns, 0.0, ws->xa, (int)nout);
+    for (size_t k = 0; k < nb; k++) {
+        double complex *Hk = H + k * nout * ninp;
+        if (cancels(ws, nout, ninp, k, ws->rtol)) {
+            if (direct_sub(m, spec, cols, f_hz[k], Hk, ws) != 0 &&
+                (st = direct_one(m, spec, cols, f_hz[k], Hk, ws, err)) != MODAL_OK)
+                return st;
+            ws->nfallback++;
+            continue;
+        }
+        double complex d = deriv_factor(spec->deriv, TWO_PI * f_hz[k]);
+        for (size_t o = 0; o < nout; o++)
+            for (size_t t = 0; t < ninp; t++)
+                Hk[o * ninp + t] = d * ws->X[o + nout * (k * ninp + t)];
     }
     return MODAL_OK;
 }
@@ -453,6 +775,8 @@ int modal_frf_modal(const modal_model *m, const modal_modes *md, const modal_frf
                     const double *f_hz, size_t nf, double complex *H, modal_frf_ws *ws,
                     modal_error *err)
 {
+    if (ws)
+        ws->nfallback = 0;
     int st = check_spec(m, spec, f_hz, nf, H, ws, err);
     if (st != MODAL_OK)
         return st;
@@ -465,64 +789,18 @@ int modal_frf_modal(const modal_model *m, const modal_modes *md, const modal_frf
     frf_cols cols;
     make_cols(m, spec, &cols);
     project_modes(m, md, spec, &cols, ws);
-
-    size_t ns = 2 * m->n, nout = spec->nout, ninp = cols.ninp;
-    const double complex one = 1.0, zero = 0.0;
-    for (size_t k0 = 0; k0 < nf; k0 += FRF_BLOCK) {
+    sub_plan(m, ws);
+    size_t row = spec->nout * cols.ninp;
+    for (size_t k0 = 0; k0 < nf && st == MODAL_OK; k0 += FRF_BLOCK) {
         size_t nb = nf - k0 < FRF_BLOCK ? nf - k0 : FRF_BLOCK;
-        st = modal_coords(&cols, f_hz + k0, nb, ws, ns, err);
-        if (st != MODAL_OK)
-            return st;
-        /* X = Vq Y: outputs x (frequency, input) */
-        cblas_zgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)nout, (int)(nb * ninp),
-                    (int)ns, &one, ws->Vq, (int)nout, ws->Y, (int)ns, &zero, ws->X, (int)nout);
-        for (size_t k = 0; k < nb; k++) {
-            double complex d = deriv_factor(spec->deriv, TWO_PI * f_hz[k0 + k]);
-            for (size_t o = 0; o < nout; o++)
-                for (size_t t = 0; t < ninp; t++)
-                    H[((k0 + k) * nout + o) * ninp + t] = d * ws->X[o + nout * (k * ninp + t)];
-        }
+        st = modal_block(m, spec, &cols, f_hz + k0, nb, H + k0 * row, ws, err);
     }
-    return MODAL_OK;
+    return st;
 }
 
-/* ---- direct solve ------------------------------------------------------ */
-
-int modal_frf_direct(const modal_model *m, const modal_frf_spec *spec, const double *f_hz,
-                     size_t nf, double complex *H, modal_frf_ws *ws, modal_error *err)
+size_t modal_frf_fallbacks(const modal_frf_ws *ws)
 {
-    int st = check_spec(m, spec, f_hz, nf, H, ws, err);
-    if (st != MODAL_OK)
-        return st;
-    frf_cols cols;
-    make_cols(m, spec, &cols);
-    const double *tau = spec->delay ? spec->delay : m->road_delay;
-    size_t n = m->n, nout = spec->nout, ninp = cols.ninp;
-
-    for (size_t k = 0; k < nf; k++) {
-        double w = TWO_PI * f_hz[k];
-        for (size_t i = 0; i < n * n; i++)
-            ws->Z[i] = (m->K[i] - w * w * m->M[i]) + I * (w * m->C[i]);
-        memset(ws->R, 0, n * ninp * sizeof *ws->R);
-        for (int r = 0; r < MODAL_NROAD; r++) {
-            double complex e = cexp(-I * w * tau[r]);
-            double complex *rhs = ws->R + n * (size_t)cols.input[cols.col_of_wheel[r]];
-            for (size_t i = 0; i < n; i++)
-                rhs[i] += (m->Kt[i + n * (size_t)r] + I * w * m->Ct[i + n * (size_t)r]) * e;
-        }
-        lapack_int info = LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)ninp, ws->Z,
-                                        (lapack_int)n, ws->ipiv, ws->R, (lapack_int)n);
-        if (info > 0)
-            return modal_error_set(err, MODAL_ESINGULAR,
-                                   "frf: dynamic stiffness singular at %g Hz", f_hz[k]);
-        if (info < 0)
-            return modal_error_lapack(err, "LAPACKE_zgesv", (int)info);
-        double complex d = deriv_factor(spec->deriv, w);
-        for (size_t o = 0; o < nout; o++)
-            for (size_t t = 0; t < ninp; t++)
-                H[(k * nout + o) * ninp + t] = d * ws->R[(size_t)spec->out_dof[o] + n * t];
-    }
-    return MODAL_OK;
+    return ws ? ws->nfallback : 0;
 }
 
 void modal_frf_ratio(const double complex *H, size_t nf, size_t nout, size_t ninputs, size_t oa,

@@ -187,51 +187,132 @@ static int paper_teardown(void **state)
     return 0;
 }
 
-/* Modal superposition against the direct solve for every DOF, both road
- * cases, 0 Hz and 0.05 .. 200 Hz: 1e-8 relative per DOF and frequency (the
- * issue's bound; observed <= 7e-11).  The modal sum carries an absolute
- * rounding error of ~1e-13 of the largest response at that frequency
- * (observed 7e-14: pitch at 0 Hz is exactly 0 and comes out 2e-14, roll is 0
- * at every frequency for the same profile on both tracks), so responses
- * below 1e-4 of the largest are held to 1e-8 of that level instead: a
- * relative error of a cancellation to rounding noise means nothing. */
+/* Responses that are exactly zero: the paper's car is mirror-symmetric, so
+ * the same profile under both tracks gives no roll at any frequency; and at
+ * 0 Hz the car takes the rigid-body position that puts its wheels on the
+ * road (heave, and roll about the other track's wheel line when one track is
+ * lifted), so pitch is zero, and so are the wheels of the other track. */
+static int analytic_zero(const paper *p, int rc, size_t dof, size_t input, double f)
+{
+    const modal_dof *d = &p->m->dofs[dof];
+    int wheel = d->group == MODAL_G_FRONT_WHEEL || d->group == MODAL_G_REAR_WHEEL;
+    if (rc == MODAL_ROAD_SAME && d->group == MODAL_G_ROLL)
+        return 1;
+    if (f != 0.0)
+        return 0;
+    return d->group == MODAL_G_PITCH ||
+           (rc == MODAL_ROAD_INDEPENDENT && wheel &&
+            (size_t)p->m->road_side[d->instance - 1] != input);
+}
+
+/* The issue's contract: modal superposition agrees with the direct solve to
+ * 1e-8 relative for every DOF, both road cases, at 0 Hz and 0.05 .. 200 Hz,
+ * per DOF and frequency with no floor.  (Against a quad-precision solve
+ * the direct solve is good to 2e-13 here and the modal one to 6e-10, the
+ * frequencies the cancellation check hands to the direct solve included.)
+ * The only exception is an analytic zero (analytic_zero), where a relative
+ * error has no meaning: both methods return rounding noise of the terms that
+ * cancel, which are of the size of the largest response at that frequency
+ * (observed 7e-14 of it), so those are held to 1e-12 of it absolutely. */
+static void check_modal_equals_direct(paper *p, const int *dofs, size_t nout, int rc,
+                                      const double *f, size_t nf, double rtol,
+                                      size_t *fallbacks)
+{
+    size_t ni = modal_frf_ninputs(rc), row = nout * ni;
+    double complex *Hm = malloc(nf * row * sizeof *Hm), *Hd = malloc(nf * row * sizeof *Hd);
+    modal_frf_spec spec = {dofs, nout, rc, MODAL_DISP, NULL};
+    modal_frf_ws *ws = modal_frf_ws_create(p->m->n, nout);
+    modal_error err;
+    assert_non_null(ws);
+    assert_int_equal(modal_frf_ws_set_rtol(ws, rtol, &err), MODAL_OK);
+    assert_int_equal(modal_frf_modal(p->m, p->md, &spec, f, nf, Hm, ws, &err), MODAL_OK);
+    *fallbacks = modal_frf_fallbacks(ws);
+    assert_int_equal(modal_frf_direct(p->m, &spec, f, nf, Hd, ws, &err), MODAL_OK);
+    double worst = 0.0;
+    for (size_t k = 0; k < nf; k++) {
+        double top = 0.0;
+        for (size_t i = 0; i < row; i++)
+            top = fmax(top, cabs(Hd[k * row + i]));
+        for (size_t i = 0; i < row; i++) {
+            size_t dof = (size_t)dofs[i / ni];
+            double diff = cabs(Hm[k * row + i] - Hd[k * row + i]);
+            int zero = analytic_zero(p, rc, dof, i % ni, f[k]);
+            double e = zero ? diff / top : diff / cabs(Hd[k * row + i]);
+            if (!zero)
+                worst = fmax(worst, e);
+            if (!(e <= (zero ? 1e-12 : rtol)))
+                fail_msg("case %d, %g Hz, %s: modal %g%+gi direct %g%+gi (%s %g)", rc, f[k],
+                         p->m->dofs[dof].name, creal(Hm[k * row + i]), cimag(Hm[k * row + i]),
+                         creal(Hd[k * row + i]), cimag(Hd[k * row + i]),
+                         zero ? "absolute, of the largest" : "relative", e);
+        }
+    }
+    print_message("modal vs direct, case %d, %zu outputs, rtol %g: worst relative %.2e, %zu of "
+                  "%zu frequencies by the direct solve\n", rc, nout, rtol, worst, *fallbacks, nf);
+    modal_frf_ws_destroy(ws);
+    free(Hm);
+    free(Hd);
+}
+
 static void test_modal_equals_direct(void **state)
 {
     paper *p = *state;
-    size_t n = p->m->n, nf = 301;
-    double *f = malloc(nf * sizeof *f);
-    size_t got;
+    size_t nf = 301, got, fb;
+    double f[301];
     modal_error err;
     assert_int_equal(modal_frf_grid(MODAL_SPACING_LOG, 0.05, 200.0, nf - 1, f + 1, nf - 1, &got,
                                     &err), MODAL_OK);
     f[0] = 0.0;
-    double complex *Hm = malloc(nf * n * 2 * sizeof *Hm), *Hd = malloc(nf * n * 2 * sizeof *Hd);
-    double worst = 0.0;
+    int named[3 * MODAL_NSEATS + 3];
+    const char *names[3 * MODAL_NSEATS + 3];
+    size_t nnamed = modal_model_named_outputs(p->m, named, names, 3 * MODAL_NSEATS + 3);
     for (int rc = MODAL_ROAD_SAME; rc <= MODAL_ROAD_INDEPENDENT; rc++) {
-        size_t ni = modal_frf_ninputs(rc), row = n * ni;
-        modal_frf_spec spec = {p->all, n, rc, MODAL_DISP, NULL};
-        run(modal_frf_modal, p->m, p->md, &spec, f, nf, Hm);
-        run(direct_fn, p->m, p->md, &spec, f, nf, Hd);
-        for (size_t k = 0; k < nf; k++) {
-            double top = 0.0;
-            for (size_t i = 0; i < row; i++)
-                top = fmax(top, cabs(Hd[k * row + i]));
-            for (size_t i = 0; i < row; i++) {
-                double scale = fmax(cabs(Hd[k * row + i]), 1e-4 * top);
-                double e = cabs(Hm[k * row + i] - Hd[k * row + i]) / scale;
-                worst = fmax(worst, e);
-                if (e > 1e-8)
-                    fail_msg("case %d, %g Hz, %s: modal %g%+gi direct %g%+gi (rel %g)", rc, f[k],
-                             p->m->dofs[i / ni].name, creal(Hm[k * row + i]),
-                             cimag(Hm[k * row + i]), creal(Hd[k * row + i]),
-                             cimag(Hd[k * row + i]), e);
-            }
-        }
+        check_modal_equals_direct(p, p->all, p->m->n, rc, f, nf, MODAL_FRF_RTOL, &fb);
+        /* the check must have acted at the top of the grid (the cancellation
+         * grows like f^6 for the heads) and left the low band to the modes */
+        assert_true(fb >= 1 && fb < nf / 2);
+        check_modal_equals_direct(p, named, nnamed, rc, f, nf, MODAL_FRF_RTOL, &fb);
+        assert_true(fb >= 1 && fb < nf / 2);
+        /* a looser target: fewer fallbacks, and it is still held */
+        size_t fb_loose;
+        check_modal_equals_direct(p, named, nnamed, rc, f, nf, 1e-6, &fb_loose);
+        assert_true(fb_loose < fb);
     }
-    print_message("modal vs direct: worst relative difference %.2e\n", worst);
-    free(f);
-    free(Hm);
-    free(Hd);
+    modal_frf_ws *ws = modal_frf_ws_create(p->m->n, 1);
+    assert_int_equal(modal_frf_ws_set_rtol(ws, 0.0, &err), MODAL_EINPUT);
+    assert_non_null(strstr(err.msg, "rtol"));
+    assert_int_equal(modal_frf_ws_set_rtol(ws, NAN, &err), MODAL_EINPUT);
+    assert_int_equal(modal_frf_ws_set_rtol(NULL, 1e-6, &err), MODAL_EINPUT);
+    assert_int_equal(modal_frf_fallbacks(NULL), 0);
+    modal_frf_ws_destroy(ws);
+}
+
+/* An empty seat: other component sizes for the block elimination of the
+ * fallback (a seat with no occupant on it).  Independent tracks only: with
+ * one profile under both tracks the roll of this asymmetric car is a near
+ * cancellation that the direct solve itself resolves only to 2e-8 below
+ * 100 Hz and 1e-7 at 200 Hz (measured against a quad-precision solve), so
+ * it cannot referee 1e-8 there. */
+static void test_modal_equals_direct_empty_seat(void **state)
+{
+    (void)state;
+    static const char *const sets[] = {"seat.2.occupied=false", NULL};
+    paper p = {test_model(sets), NULL, NULL};
+    p.md = modes_of(p.m);
+    p.all = malloc(p.m->n * sizeof *p.all);
+    for (size_t i = 0; i < p.m->n; i++)
+        p.all[i] = (int)i;
+    size_t nf = 101, got, fb;
+    double f[101];
+    modal_error err;
+    assert_int_equal(modal_frf_grid(MODAL_SPACING_LOG, 0.1, 200.0, nf, f, nf, &got, &err),
+                     MODAL_OK);
+    check_modal_equals_direct(&p, p.all, p.m->n, MODAL_ROAD_INDEPENDENT, f, nf, MODAL_FRF_RTOL,
+                              &fb);
+    assert_true(fb >= 1 && fb < nf / 2);
+    modal_modes_destroy(p.md);
+    modal_model_destroy(p.m);
+    free(p.all);
 }
 
 /* At 0 Hz every translational DOF follows the road, rotations stay 0; with
@@ -450,6 +531,7 @@ int main(void)
         cmocka_unit_test(test_ratio),
         cmocka_unit_test(test_empty_seat_outputs),
         cmocka_unit_test_setup_teardown(test_modal_equals_direct, paper_setup, paper_teardown),
+        cmocka_unit_test(test_modal_equals_direct_empty_seat),
         cmocka_unit_test_setup_teardown(test_dc_transmissibility, paper_setup, paper_teardown),
         cmocka_unit_test_setup_teardown(test_symmetry_and_superposition, paper_setup,
                                         paper_teardown),
