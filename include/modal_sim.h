@@ -24,8 +24,10 @@
  * MODAL uses A = V diag(lambda) V^-1 (LAPACKE_dgeev, V^-1 by dgesv) and
  * propagates modal coordinates by e^{lambda h} (O(2n) per step).  AUTO takes
  * MODAL when V is well conditioned, DENSE otherwise.  Outputs are formed in
- * blocks of samples with one dgemm.  Memory: O(n^2 + blocks), independent of
- * the run length (output is streamed through a callback).
+ * blocks of samples with one dgemm.  Between road events a step needs the
+ * road only at its end (the next sample's input; events are looked up once
+ * per event, not per step).  Memory: O(n^2 + blocks), independent of the
+ * run length (output is streamed through a callback).
  *
  * Nonlinear runs (opts.nonlinear = 1): every element with k_cubic != 0 adds
  * the force remainder r = B (3 delta_s d^2 + d^3) (d its dynamic deflection,
@@ -38,8 +40,9 @@
  * (modal_sim_nl_report_get).  Always the DENSE propagator.
  *
  * Cost (the paper's run, 25 001 samples, 78 states, 11 outputs): create
- * ~2 ms (dgeev + one 86 x 86 exponential), run ~8 ms with the modal
- * propagator, ~20 ms dense.
+ * ~2.4 ms (dgeev + one 86 x 86 exponential), run ~7.5 ms with the modal
+ * propagator (3 ms of it the 33 x 86 output dgemm), ~20 ms dense; settling
+ * times add a partial second run (~1.5 ms, see modal_sim_run).
  */
 #ifndef MODAL_SIM_H
 #define MODAL_SIM_H
@@ -98,12 +101,14 @@ size_t modal_sim_nsamples(const modal_sim *s);       /* round(T/dt) + 1 */
 int modal_sim_propagator(const modal_sim *s);        /* DENSE or MODAL in use */
 
 /* Run from rest (z = 0) over `road`.  fn may be NULL (summary only); sum may
- * be NULL or an array of nout summaries.  With settling = 1 the run is made
- * twice (it is deterministic; fn is called in the first pass only) to find
- * settling times against the final value and peak; otherwise
- * settling_time is 0.  Reuses the workspaces: call it as
- * often as wanted.  Returns MODAL_OK, a negative status, or fn's nonzero
- * return value. */
+ * be NULL or an array of nout summaries.  With settling = 1 (and sum) the
+ * settling times against the final value and peak are found by running
+ * again (the run is deterministic; fn is called in the first pass only) up
+ * to the end of the last stretch of samples whose x range, recorded in the
+ * first pass in at most 256 stretches per output, leaves the band (for a
+ * step: the first few seconds); otherwise settling_time is 0.  Reuses the
+ * workspaces: call it as often as wanted.  Returns MODAL_OK, a negative
+ * status, or fn's nonzero return value. */
 int modal_sim_run(modal_sim *s, const modal_road *road, modal_sim_sample_fn fn, void *ctx,
                   modal_sim_channel_summary *sum, int settling, modal_error *err);
 

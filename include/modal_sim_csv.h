@@ -3,12 +3,15 @@
  * A streaming writer of run samples: header "time_s,<name>_x,<name>_v,
  * <name>_a,...", then one row per sample, time with up to 9 decimals,
  * values with 10 significant digits (relative rounding <= 5e-10), formatted
- * by hand (10x faster than snprintf "%.9e") in chunks of 1024 rows; one
- * helper thread per writer formats 70 % of each chunk while the caller
- * formats the rest and simulates on.  Memory is bounded by the chunk.  Use
- * modal_sim_csv_sample as the modal_sim_sample_fn with the writer as ctx
- * (it returns nonzero once a write failed, which stops the run).  The paper's
- * run: create + run + CSV ~16 ms.
+ * by hand (~9 ns a number, >10x faster than snprintf "%.9e") in chunks of
+ * 256 rows; one helper thread per writer formats and writes (fwrite, one
+ * call per chunk) the chunks in order while the caller simulates on, and
+ * the caller formats a chunk itself when the helper is two chunks behind.
+ * Memory is bounded (4 chunks).  Use modal_sim_csv_sample as the
+ * modal_sim_sample_fn with the writer as ctx (it returns nonzero once a
+ * write failed, which stops the run; a failure is seen at most a few chunks
+ * late).  The paper's run (13.7 MB of CSV): create + run + CSV into a new
+ * file ~16 ms on 2 cores (~10 ms without the CSV).
  *
  * Included by modal_sim.h; it can also be used on its own.
  */
@@ -30,6 +33,9 @@ int modal_sim_csv_sample(void *ctx, size_t k, double t, const double *x, const d
                          const double *a, size_t nout);
 /* Write what is buffered and fflush: MODAL_OK or MODAL_EIO. */
 int modal_sim_csv_finish(modal_sim_csv *w);
-void modal_sim_csv_destroy(modal_sim_csv *w); /* NULL is a no-op; does not close f */
+/* NULL is a no-op; does not close f.  The helper thread writes to f until
+ * finish or destroy returns (destroy drops unwritten chunks): call one of
+ * them before closing f. */
+void modal_sim_csv_destroy(modal_sim_csv *w);
 
 #endif

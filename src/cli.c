@@ -217,6 +217,21 @@ int cli_output_open(cli_output *o, const char *path)
         o->f = stdout;
         return 0;
     }
+    struct stat st;
+    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+        /* a device or FIFO (-o /dev/null): write to it; renaming over it
+         * would replace the device with a file */
+        if (S_ISDIR(st.st_mode))
+            return cli_usage_error("-o '%s' is a directory: expected a file", path);
+        o->f = fopen(path, "w");
+        if (!o->f) {
+            fprintf(stderr, "modal: error: cannot write output file '%s': %s\n", path,
+                    strerror(errno));
+            return 2;
+        }
+        o->path = strdup(path); /* for messages only; NULL is handled */
+        return 0;
+    }
     size_t len = strlen(path) + 16;
     o->path = strdup(path);
     o->tmp = malloc(len);
@@ -246,12 +261,17 @@ int cli_output_open(cli_output *o, const char *path)
 int cli_output_commit(cli_output *o)
 {
     if (!o->tmp) {
-        if (fflush(stdout) != 0 || ferror(stdout)) {
-            fprintf(stderr, "modal: error: cannot write to standard output: %s\n",
-                    strerror(errno));
-            return 1;
-        }
-        return 0;
+        int bad = fflush(o->f) != 0 || ferror(o->f);
+        int e = errno;
+        if (o->f != stdout && fclose(o->f) != 0)
+            bad = 1;
+        o->f = NULL;
+        if (bad)
+            fprintf(stderr, "modal: error: cannot write to %s: %s\n",
+                    o->path ? o->path : "standard output", strerror(e));
+        free(o->path);
+        o->path = NULL;
+        return bad ? 1 : 0;
     }
     /* mkstemp makes 0600 files; an output file gets the usual 0666 & ~umask */
     mode_t mask = umask(0);
@@ -278,6 +298,8 @@ void cli_output_abort(cli_output *o)
         if (o->f)
             fclose(o->f);
         unlink(o->tmp);
+    } else if (o->f && o->f != stdout) {
+        fclose(o->f); /* a device written in place */
     }
     free(o->tmp);
     free(o->path);

@@ -304,17 +304,22 @@ static double time_eps(const modal_sim *s, double t)
     return 1e-9 * s->dt + 16.0 * DBL_EPSILON * (fabs(t) + 1.0);
 }
 
-/* An event within time_eps of t is taken to be exactly at t. */
-void modal_sim_input(const modal_sim *s, const modal_road *road, double t, int left,
-                     double *u, double *du)
+/* The input at t as modal_sim_input; returns 1 if some tyre's position
+ * was taken to be at a road event (left and right limits may differ there;
+ * elsewhere they are equal, modal_road.h). */
+static int road_input(const modal_sim *s, const modal_road *road, double t, int left, double *u,
+                      double *du)
 {
     double v = s->opts.speed;
     double tol = v * time_eps(s, t);
+    int at_event = 0;
     for (int r = 0; r < NR; r++) {
         double sd = v * (t - s->delay[r]), se;
         int tr = s->side[r];
-        if (modal_road_next_event(road, tr, sd - tol, &se) && fabs(se - sd) <= tol)
+        if (modal_road_next_event(road, tr, sd - tol, &se) && fabs(se - sd) <= tol) {
             sd = se;
+            at_event = 1;
+        }
         double h, dh;
         modal_road_eval(road, tr, sd, &h, &dh);
         if (left)
@@ -323,6 +328,14 @@ void modal_sim_input(const modal_sim *s, const modal_road *road, double t, int l
         if (du)
             du[r] = dh * v;
     }
+    return at_event;
+}
+
+/* An event within time_eps of t is taken to be exactly at t. */
+void modal_sim_input(const modal_sim *s, const modal_road *road, double t, int left,
+                     double *u, double *du)
+{
+    road_input(s, road, t, left, u, du);
 }
 
 /* Merged within time_eps. */
@@ -378,13 +391,11 @@ static int advance_sub(modal_sim *s, const modal_road *road, double a, double b,
     return MODAL_OK;
 }
 
-/* A step without road events: one modal step or one dgemv with F. */
-static void advance_plain(modal_sim *s, const modal_road *road, double t1, double *z,
-                          const double *up)
+/* A step without road events from [z; u+; u-]: one modal step or one
+ * dgemv with F. */
+static void step_plain(modal_sim *s, double *z, const double *up, const double *um)
 {
     size_t ns = s->ns;
-    double um[NR];
-    modal_sim_input(s, road, t1, 1, um, NULL);
     if (s->prop == MODAL_PROP_MODAL) {
         modal_sim_modal_step(s, z, up, um);
         return;
@@ -396,16 +407,10 @@ static void advance_plain(modal_sim *s, const modal_road *road, double t1, doubl
                 (int)ns, s->zin, 1, 0.0, z, 1);
 }
 
-int modal_sim_advance(modal_sim *s, const modal_road *road, double t, double *z,
-                      const double *up)
+/* A step split at the ne events ev inside (t, t1), in state coordinates. */
+static int advance_split(modal_sim *s, const modal_road *road, double t, double t1, double *z,
+                         const double *ev, int ne)
 {
-    double t1 = t + s->dt, ev[16];
-    int ne = modal_sim_events(s, road, t, t1, ev, 16);
-    if (ne == 0) {
-        advance_plain(s, road, t1, z, up);
-        return MODAL_OK;
-    }
-    /* split at the events, in state coordinates */
     if (s->prop == MODAL_PROP_MODAL)
         modal_sim_modal_transform(s, z, 1);
     double a = t;
@@ -418,6 +423,76 @@ int modal_sim_advance(modal_sim *s, const modal_road *road, double t, double *z,
     }
     if (s->prop == MODAL_PROP_MODAL)
         modal_sim_modal_transform(s, z, 0);
+    return MODAL_OK;
+}
+
+int modal_sim_advance(modal_sim *s, const modal_road *road, double t, double *z,
+                      const double *up)
+{
+    double t1 = t + s->dt, ev[16];
+    int ne = modal_sim_events(s, road, t, t1, ev, 16);
+    if (ne > 0)
+        return advance_split(s, road, t, t1, z, ev, ne);
+    double um[NR];
+    modal_sim_input(s, road, t1, 1, um, NULL);
+    step_plain(s, z, up, um);
+    return MODAL_OK;
+}
+
+/* What a linear run carries from step to step (the same steps as
+ * modal_sim_advance, with fewer road queries): per tyre a lower bound of
+ * the time of its next event after the current step (no event search
+ * before it: modal_road_next_event is monotonic), and the input u(t1+),
+ * u'(t1+) at the end of the last step, which is the next sample's. */
+typedef struct lin_cache {
+    double te[NR];
+    double tn, un[NR], dun[NR];
+    int have;
+} lin_cache;
+
+static void lin_cache_init(lin_cache *lc)
+{
+    for (int r = 0; r < NR; r++)
+        lc->te[r] = -INFINITY;
+    lc->have = 0;
+}
+
+/* The first event of each tyre after t0 (as modal_sim_events finds it). */
+static void next_events(const modal_sim *s, const modal_road *road, double t0, double *te)
+{
+    double v = s->opts.speed;
+    for (int r = 0; r < NR; r++) {
+        double sd = v * (t0 + time_eps(s, t0) - s->delay[r]), se;
+        te[r] = modal_road_next_event(road, s->side[r], sd, &se) ? se / v + s->delay[r]
+                                                                 : INFINITY;
+    }
+}
+
+/* modal_sim_advance for linear runs, through the cache. */
+static int advance_linear(modal_sim *s, const modal_road *road, double t, double *z,
+                          const double *up, lin_cache *lc)
+{
+    double t1 = t + s->dt, lim = t1 - time_eps(s, t1);
+    int quiet = 1;
+    for (int r = 0; r < NR; r++)
+        quiet &= lc->te[r] >= lim;
+    if (!quiet) {
+        double ev[16];
+        int ne = modal_sim_events(s, road, t, t1, ev, 16);
+        next_events(s, road, t, lc->te);
+        if (ne > 0) {
+            lc->have = 0;
+            return advance_split(s, road, t, t1, z, ev, ne);
+        }
+    }
+    double um[NR];
+    lc->tn = t1;
+    lc->have = 1;
+    if (road_input(s, road, t1, 0, lc->un, lc->dun)) /* at an event: left limit differs */
+        modal_sim_input(s, road, t1, 1, um, NULL);
+    else
+        memcpy(um, lc->un, sizeof um);
+    step_plain(s, z, up, um);
     return MODAL_OK;
 }
 
@@ -435,11 +510,73 @@ static void summary_reset(modal_sim_channel_summary *sum, size_t nout)
     }
 }
 
+/* The range of x of every output over consecutive spans of samples, in at
+ * most XR_CAP spans (pairs are merged, doubling the span, when full): after
+ * the first pass it tells how far the settling pass has to go. */
+#define XR_CAP 256
+typedef struct x_ranges {
+    size_t span, len, fill; /* samples per entry, entries, samples in the last */
+    size_t no, nsamp;       /* outputs, samples of the run */
+    double *lo, *hi;        /* XR_CAP x no */
+} x_ranges;
+
+static void xr_merge(x_ranges *xr)
+{
+    size_t no = xr->no;
+    for (size_t e = 0; e < xr->len / 2; e++)
+        for (size_t i = 0; i < no; i++) {
+            xr->lo[e * no + i] = fmin(xr->lo[2 * e * no + i], xr->lo[(2 * e + 1) * no + i]);
+            xr->hi[e * no + i] = fmax(xr->hi[2 * e * no + i], xr->hi[(2 * e + 1) * no + i]);
+        }
+    xr->len /= 2;
+    xr->span *= 2;
+}
+
+static void xr_add(x_ranges *xr, const double *x)
+{
+    size_t no = xr->no;
+    if (xr->len == 0 || xr->fill == xr->span) {
+        if (xr->len == XR_CAP)
+            xr_merge(xr);
+        memcpy(xr->lo + xr->len * no, x, no * sizeof(double));
+        memcpy(xr->hi + xr->len * no, x, no * sizeof(double));
+        xr->len++;
+        xr->fill = 1;
+        return;
+    }
+    double *lo = xr->lo + (xr->len - 1) * no, *hi = xr->hi + (xr->len - 1) * no;
+    for (size_t i = 0; i < no; i++) {
+        lo[i] = fmin(lo[i], x[i]);
+        hi[i] = fmax(hi[i], x[i]);
+    }
+    xr->fill++;
+}
+
+/* Samples [0, k) hold every |x - final| > band (rounding is monotonic: the
+ * largest |x - final| of a span is at its lowest or highest x). */
+static size_t xr_extent(const x_ranges *xr, const modal_sim_channel_summary *sum,
+                        const double *band)
+{
+    size_t k = 0, no = xr->no;
+    for (size_t i = 0; i < no; i++)
+        for (size_t e = xr->len; e-- > 0;) {
+            double f = sum[i].final[0];
+            if (fabs(xr->lo[e * no + i] - f) > band[i] || fabs(xr->hi[e * no + i] - f) > band[i]) {
+                if ((e + 1) * xr->span > k)
+                    k = (e + 1) * xr->span;
+                break;
+            }
+        }
+    return k < xr->nsamp ? k : xr->nsamp;
+}
+
 typedef struct run_ctx {
     modal_sim_sample_fn fn;
     void *ctx;
     modal_sim_channel_summary *sum;
     const double *band;   /* settling pass: band per output, else NULL */
+    x_ranges *xr;         /* first pass of a settling run, else NULL */
+    size_t nlim;          /* samples to run */
     size_t k0;            /* sample index of the block's first column */
 } run_ctx;
 
@@ -471,6 +608,8 @@ static int flush(modal_sim *s, size_t nb, run_ctx *rc)
         double t = s->tb[j];
         if (rc->sum && !rc->band) {
             summary_update(rc->sum, y, no, t);
+            if (rc->xr)
+                xr_add(rc->xr, y);
         } else if (rc->band) {
             for (size_t i = 0; i < no; i++)
                 if (fabs(y[i] - rc->sum[i].final[0]) > rc->band[i])
@@ -493,30 +632,37 @@ static int run_pass(modal_sim *s, const modal_road *road, run_ctx *rc, modal_err
     memset(z, 0, ns * sizeof(double));
     rc->k0 = 0;
     int nl = s->opts.nonlinear, level = 0;
+    lin_cache lc;
+    lin_cache_init(&lc);
     if (nl) {
         memset(s->zl, 0, ns * sizeof(double));
         memset(&s->rep, 0, sizeof s->rep);
     }
-    for (size_t k = 0; k < s->nsamp; k++) {
+    for (size_t k = 0; k < rc->nlim; k++) {
         double t = (double)k * s->dt;
         double *col = s->Xb + nb * nx; /* [z; u; u'; r] of sample k */
-        modal_sim_input(s, road, t, 0, col + ns, col + ns + NR);
+        if (!nl && lc.have && lc.tn == t) {
+            memcpy(col + ns, lc.un, NR * sizeof(double));
+            memcpy(col + ns + NR, lc.dun, NR * sizeof(double));
+        } else {
+            modal_sim_input(s, road, t, 0, col + ns, col + ns + NR);
+        }
         memcpy(col, z, ns * sizeof(double));
         if (nl) {
             modal_sim_nl_forces(s, z, col + ns, col + ns + 2 * NR);
             modal_sim_nl_compare(s, t, z, col + ns + 2 * NR);
         }
         s->tb[nb++] = t;
-        if (nb == BLOCK || k + 1 == s->nsamp) {
+        if (nb == BLOCK || k + 1 == rc->nlim) {
             int r = flush(s, nb, rc);
             nb = 0;
             if (r != 0)
                 return r;
         }
-        if (k + 1 == s->nsamp)
+        if (k + 1 == rc->nlim)
             break;
         int st = nl ? modal_sim_nl_advance(s, road, t, z, &level)
-                    : modal_sim_advance(s, road, t, z, col + ns);
+                    : advance_linear(s, road, t, z, col + ns, &lc);
         if (st == MODAL_OK && nl) /* the linearized run alongside */
             st = modal_sim_advance(s, road, t, s->zl, col + ns);
         if (st != MODAL_OK)
@@ -526,17 +672,11 @@ static int run_pass(modal_sim *s, const modal_road *road, run_ctx *rc, modal_err
     return MODAL_OK;
 }
 
-int modal_sim_run(modal_sim *s, const modal_road *road, modal_sim_sample_fn fn, void *ctx,
-                  modal_sim_channel_summary *sum, int settling, modal_error *err)
+/* Settling times: a second run over the samples that can hold the last
+ * excursion beyond the band (the x ranges of the first pass tell which). */
+static int settle_pass(modal_sim *s, const modal_road *road, modal_sim_channel_summary *sum,
+                       const x_ranges *xr, modal_error *err)
 {
-    if (!s || !road)
-        return modal_error_set(err, MODAL_EINPUT, "sim: no road");
-    if (sum)
-        summary_reset(sum, s->nout);
-    run_ctx rc = {fn, ctx, sum, NULL, 0};
-    int st = run_pass(s, road, &rc, err);
-    if (st != 0 || !sum || !settling)
-        return st;
     double *band = malloc(s->nout * sizeof(double));
     if (!band)
         return modal_error_set(err, MODAL_ENOMEM, "sim: out of memory");
@@ -547,8 +687,38 @@ int modal_sim_run(modal_sim *s, const modal_road *road, modal_sim_sample_fn fn, 
      * settled from the start: its "peak" says nothing about the motion */
     for (size_t i = 0; i < s->nout; i++)
         band[i] = sum[i].peak[0] <= 1e-9 * largest ? INFINITY : 0.02 * sum[i].peak[0];
-    run_ctx rc2 = {NULL, NULL, sum, band, 0};
-    st = run_pass(s, road, &rc2, err);
+    run_ctx rc2 = {NULL, NULL, sum, band, NULL, xr_extent(xr, sum, band), 0};
+    int st = rc2.nlim > 0 ? run_pass(s, road, &rc2, err) : MODAL_OK;
     free(band);
+    return st;
+}
+
+int modal_sim_run(modal_sim *s, const modal_road *road, modal_sim_sample_fn fn, void *ctx,
+                  modal_sim_channel_summary *sum, int settling, modal_error *err)
+{
+    if (!s || !road)
+        return modal_error_set(err, MODAL_EINPUT, "sim: no road");
+    if (sum)
+        summary_reset(sum, s->nout);
+    settling = settling && sum;
+    x_ranges xr = {1, 0, 0, s->nout, s->nsamp, NULL, NULL};
+    if (settling) {
+        xr.lo = malloc(XR_CAP * s->nout * sizeof(double));
+        xr.hi = malloc(XR_CAP * s->nout * sizeof(double));
+        if (!xr.lo || !xr.hi) {
+            free(xr.lo);
+            free(xr.hi);
+            return modal_error_set(err, MODAL_ENOMEM, "sim: out of memory");
+        }
+    }
+    run_ctx rc = {fn, ctx, sum, NULL, settling ? &xr : NULL, s->nsamp, 0};
+    int st = run_pass(s, road, &rc, err);
+    if (st == 0 && settling) {
+        modal_sim_nl_report rep = s->rep; /* of the whole run, not the settling pass */
+        st = settle_pass(s, road, sum, &xr, err);
+        s->rep = rep;
+    }
+    free(xr.lo);
+    free(xr.hi);
     return st;
 }

@@ -9,39 +9,41 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Rows are buffered in chunks of CSV_CHUNK samples.  A full chunk is split:
- * a helper thread (one per writer, woken by a condition variable) formats
- * its first CSV_SPLIT part while the caller formats the rest and goes on
- * simulating into the other value buffer; the chunk is written, in order,
- * when the next one is full or at the end.  The caller's share is smaller
- * because it also runs the simulation.  Small chunks keep the buffers in
+/* Rows are buffered in chunks of CSV_CHUNK samples, in a ring of CSV_SLOTS
+ * slots.  A helper thread (one per writer) formats the filled chunks and
+ * writes them, in order: the write() into the page cache costs about as
+ * much as the formatting, so both go off the simulating thread.  When the
+ * helper falls behind (CSV_BEHIND chunks not yet written) the caller
+ * formats the chunk it has just filled itself, which balances the two
+ * threads whatever the simulation costs.  Small chunks keep the buffers in
  * cache (and page faults few). */
-#define CSV_CHUNK 1024
-#define CSV_SPLIT 0.7
+#define CSV_CHUNK 256
+#define CSV_SLOTS 4
+#define CSV_BEHIND 2
 
-typedef struct fmt_job {
-    const double *vals; /* rows of (t, x..., v..., a...) */
-    size_t nrow, ncol, nout;
+enum { SLOT_FREE, SLOT_FILLED, SLOT_BUSY, SLOT_DONE }; /* BUSY: being formatted */
+
+typedef struct csv_slot {
+    double *vals; /* rows of (t, x..., v..., a...) */
+    size_t nrow;
     char *text;
     size_t len;
-} fmt_job;
+    int state;    /* under mu with a helper */
+} csv_slot;
 
 struct modal_sim_csv {
     FILE *f;
-    size_t nout, ncol, nrow;
-    double *vals[2];    /* CSV_CHUNK rows each: one filling, one being formatted */
-    int cur;            /* the buffer being filled */
-    char *text[2];      /* helper's and caller's text of the pending chunk */
-    fmt_job job[2];
+    size_t nout, ncol;
+    csv_slot slot[CSV_SLOTS];
+    size_t nfill;       /* chunks handed over; the caller fills chunk nfill */
+    size_t nwritten;    /* chunks written (under mu) */
     pthread_t th;
     pthread_mutex_t mu;
     pthread_cond_t cv;
-    int has_thread;     /* the helper runs (else the caller formats everything) */
-    int job_ready;      /* helper: job[0] to format */
-    int job_done;       /* helper finished job[0] */
+    int has_thread;     /* the helper runs (else the caller does everything) */
     int quit;
-    int pending;        /* a chunk is formatted or being formatted */
-    int failed;
+    int failed;         /* a write failed (under mu) */
+    int failed_seen;    /* the caller's copy */
 };
 typedef struct modal_sim_csv csv_writer;
 
@@ -63,23 +65,6 @@ static void p10_fill(void)
         p10[k + P10_OFF] = pow(10.0, k);
 }
 
-/* The 10 digits of m (10^9 <= m < 10^10) as d.ddddddddd. */
-static char *put_mantissa(char *p, uint64_t m)
-{
-    char d[10];
-    uint32_t hi = (uint32_t)(m / 100000000u), lo = (uint32_t)(m % 100000000u);
-    memcpy(d, digits2 + 2 * hi, 2);
-    for (int i = 8; i >= 2; i -= 2) {
-        uint32_t r = lo % 100u;
-        lo /= 100u;
-        memcpy(d + i, digits2 + 2 * r, 2);
-    }
-    *p++ = d[0]; /* all 10 digits: stripping zeros costs 20 % (mispredicted) */
-    *p++ = '.';
-    memcpy(p, d + 1, 9);
-    return p + 9;
-}
-
 /* e-03, e+00, e-308: sign and at least two digits. */
 static char *put_exponent(char *p, int e)
 {
@@ -99,9 +84,30 @@ static char *put_exponent(char *p, int e)
     return p;
 }
 
+/* The exponent texts e-330 .. e+330, filled once with p10. */
+typedef struct exp_text {
+    char s[6];
+    unsigned char len;
+} exp_text;
+static exp_text exps[2 * P10_OFF + 1];
+
+static void tables_fill(void)
+{
+    p10_fill();
+    for (int e = -P10_OFF; e <= P10_OFF; e++) {
+        char b[8];
+        char *q = put_exponent(b, e);
+        exp_text *t = &exps[e + P10_OFF];
+        memset(t->s, 0, sizeof t->s);
+        memcpy(t->s, b, (size_t)(q - b));
+        t->len = (unsigned char)(q - b);
+    }
+}
+
 /* 10 significant digits: -1.234567891e-03, 3.000000000e-01 (0 as "0").
  * (snprintf("%.9e") is 10x slower; the CSV of the paper's run has 850 000
- * numbers.)  Exponent from frexp, digits from a two-digit table. */
+ * numbers.)  Exponent from the bits, digits from a two-digit table, the
+ * exponent's text from a table: ~9 ns a number. */
 static char *fmt_sci(char *p, double x)
 {
     if (x == 0.0) {
@@ -114,17 +120,18 @@ static char *fmt_sci(char *p, double x)
         memcpy(p, s, n);
         return p + n;
     }
-    if (x < 0) {
-        *p++ = '-';
-        x = -x;
-    }
+    uint64_t bits;
+    memcpy(&bits, &x, sizeof bits);
+    *p = '-';
+    p += bits >> 63;
+    x = fabs(x);
     int eoff = 0;
     if (x < 1e-290) { /* keep 10^(9-e) below the overflow threshold */
         x *= 1e300;
         eoff = -300;
+        memcpy(&bits, &x, sizeof bits);
     }
-    int e2;
-    frexp(x, &e2);
+    int e2 = (int)((bits >> 52) & 0x7ff) - 1022; /* frexp's exponent (x is normal) */
     /* floor(log10 x) or one less: 78913 / 2^18 ~ log10(2); >> floors negatives too */
     int e = ((e2 - 1) * 78913) >> 18;
     e += x >= p10[e + 1 + P10_OFF]; /* branch-free; 10^309.. are inf: false */
@@ -138,8 +145,19 @@ static char *fmt_sci(char *p, double x)
         e--;
     }
     e += eoff;
-    p = put_mantissa(p, m);
-    return put_exponent(p, e);
+    /* d.ddddddddd, all 10 digits (stripping zeros costs 20 %: mispredicted) */
+    uint32_t hi = (uint32_t)(m / 100000000u), lo = (uint32_t)(m % 100000000u);
+    uint32_t a = lo / 10000u, b = lo % 10000u;
+    p[0] = digits2[2 * hi];
+    p[1] = '.';
+    p[2] = digits2[2 * hi + 1];
+    memcpy(p + 3, digits2 + 2 * (a / 100u), 2);
+    memcpy(p + 5, digits2 + 2 * (a % 100u), 2);
+    memcpy(p + 7, digits2 + 2 * (b / 100u), 2);
+    memcpy(p + 9, digits2 + 2 * (b % 100u), 2);
+    const exp_text *t = &exps[e + P10_OFF];
+    memcpy(p + 11, t->s, sizeof t->s);
+    return p + 11 + t->len;
 }
 
 /* Time t >= 0 with up to 9 decimals, trailing zeros dropped: 0.218, 25. */
@@ -171,15 +189,15 @@ static char *fmt_time(char *p, double t)
     return p;
 }
 
-static void *fmt_rows(void *arg)
+/* Format the rows of a chunk into its text. */
+static void fmt_chunk(csv_slot *c, size_t ncol, size_t nout)
 {
-    fmt_job *j = arg;
-    char *p = j->text;
-    for (size_t r = 0; r < j->nrow; r++) {
-        const double *row = j->vals + r * j->ncol;
-        const double *x = row + 1, *v = x + j->nout, *a = v + j->nout;
+    char *p = c->text;
+    for (size_t r = 0; r < c->nrow; r++) {
+        const double *row = c->vals + r * ncol;
+        const double *x = row + 1, *v = x + nout, *a = v + nout;
         p = fmt_time(p, row[0]);
-        for (size_t i = 0; i < j->nout; i++) {
+        for (size_t i = 0; i < nout; i++) {
             *p++ = ',';
             p = fmt_sci(p, x[i]);
             *p++ = ',';
@@ -189,24 +207,38 @@ static void *fmt_rows(void *arg)
         }
         *p++ = '\n';
     }
-    j->len = (size_t)(p - j->text);
-    return NULL;
+    c->len = (size_t)(p - c->text);
 }
 
+static int write_chunk(csv_writer *w, const csv_slot *c)
+{
+    return c->len && fwrite(c->text, 1, c->len, w->f) != c->len;
+}
+
+/* The helper: chunks in order; format the filled ones, write the
+ * formatted ones (its own or the caller's). */
 static void *csv_helper(void *arg)
 {
     csv_writer *w = arg;
     pthread_mutex_lock(&w->mu);
     for (;;) {
-        while (!w->job_ready && !w->quit)
+        csv_slot *c = &w->slot[w->nwritten % CSV_SLOTS];
+        while (!w->quit && c->state != SLOT_FILLED && c->state != SLOT_DONE)
             pthread_cond_wait(&w->cv, &w->mu);
         if (w->quit)
             break;
-        w->job_ready = 0;
+        if (c->state == SLOT_FILLED) {
+            c->state = SLOT_BUSY;
+            pthread_mutex_unlock(&w->mu);
+            fmt_chunk(c, w->ncol, w->nout);
+            pthread_mutex_lock(&w->mu);
+        }
         pthread_mutex_unlock(&w->mu);
-        fmt_rows(&w->job[0]);
+        int bad = write_chunk(w, c);
         pthread_mutex_lock(&w->mu);
-        w->job_done = 1;
+        w->failed |= bad;
+        c->state = SLOT_FREE;
+        w->nwritten++;
         pthread_cond_broadcast(&w->cv);
     }
     pthread_mutex_unlock(&w->mu);
@@ -214,7 +246,7 @@ static void *csv_helper(void *arg)
 }
 
 /* Start the helper thread; without one (any pthread call failing) the
- * caller formats every chunk itself. */
+ * caller formats and writes every chunk itself. */
 static void csv_start_helper(csv_writer *w)
 {
     if (pthread_mutex_init(&w->mu, NULL) != 0)
@@ -238,6 +270,7 @@ static void csv_header(csv_writer *w, const char *const *names)
             w->failed = 1;
     if (fputc('\n', f) == EOF)
         w->failed = 1;
+    w->failed_seen = w->failed;
 }
 
 /* Longest text of one number (-1.234567891e-308) plus comma, generously. */
@@ -247,25 +280,25 @@ modal_sim_csv *modal_sim_csv_create(FILE *f, const char *const *names, size_t no
 {
     if (!f || nout == 0)
         return NULL;
-    pthread_once(&p10_once, p10_fill);
+    pthread_once(&p10_once, tables_fill);
     csv_writer *w = calloc(1, sizeof *w);
     if (!w)
         return NULL;
     w->f = f;
     w->nout = nout;
     w->ncol = 1 + 3 * nout;
-    w->vals[0] = malloc(CSV_CHUNK * w->ncol * sizeof(double));
-    w->vals[1] = malloc(CSV_CHUNK * w->ncol * sizeof(double));
     size_t rowlen = w->ncol * CSV_MAXFIELD + 2;
-    w->text[0] = malloc((size_t)(CSV_SPLIT * CSV_CHUNK + 2) * rowlen);
-    w->text[1] = malloc((size_t)((1.0 - CSV_SPLIT) * CSV_CHUNK + 2) * rowlen);
-    if (!w->vals[0] || !w->vals[1] || !w->text[0] || !w->text[1]) {
-        modal_sim_csv_destroy(w);
-        return NULL;
+    for (int k = 0; k < CSV_SLOTS; k++) {
+        w->slot[k].vals = malloc(CSV_CHUNK * w->ncol * sizeof(double));
+        w->slot[k].text = malloc(CSV_CHUNK * rowlen);
+        if (!w->slot[k].vals || !w->slot[k].text) {
+            modal_sim_csv_destroy(w);
+            return NULL;
+        }
     }
-    csv_start_helper(w);
     if (names)
         csv_header(w, names);
+    csv_start_helper(w);
     return w;
 }
 
@@ -282,59 +315,44 @@ void modal_sim_csv_destroy(modal_sim_csv *w)
         pthread_cond_destroy(&w->cv);
         pthread_mutex_destroy(&w->mu);
     }
-    free(w->vals[0]);
-    free(w->vals[1]);
-    free(w->text[0]);
-    free(w->text[1]);
+    for (int k = 0; k < CSV_SLOTS; k++) {
+        free(w->slot[k].vals);
+        free(w->slot[k].text);
+    }
     free(w);
 }
 
-/* Wait for the pending chunk and write it. */
-static void csv_drain(csv_writer *w)
+/* Hand the filled chunk over (formatting it here if the helper is behind,
+ * or `self`) and wait until the next slot is free. */
+static void csv_submit(csv_writer *w, int self)
 {
-    if (!w->pending)
+    csv_slot *c = &w->slot[w->nfill % CSV_SLOTS];
+    if (!w->has_thread) {
+        fmt_chunk(c, w->ncol, w->nout);
+        w->failed |= write_chunk(w, c);
+        w->failed_seen = w->failed;
+        c->nrow = 0;
         return;
-    if (w->has_thread) {
-        pthread_mutex_lock(&w->mu);
-        while (!w->job_done)
-            pthread_cond_wait(&w->cv, &w->mu);
-        pthread_mutex_unlock(&w->mu);
     }
-    for (int k = 0; k < 2; k++)
-        if (w->job[k].len && fwrite(w->job[k].text, 1, w->job[k].len, w->f) != w->job[k].len)
-            w->failed = 1;
-    w->pending = 0;
-}
-
-/* Hand the filled buffer over: helper formats the first part, the caller
- * the rest; the next rows go to the other buffer. */
-static void csv_dispatch(csv_writer *w, int wait)
-{
-    csv_drain(w);
-    if (w->nrow == 0)
-        return;
-    const double *v = w->vals[w->cur];
-    size_t h = (size_t)(CSV_SPLIT * (double)w->nrow);
-    w->job[0] = (fmt_job){v, h, w->ncol, w->nout, w->text[0], 0};
-    w->job[1] = (fmt_job){v + h * w->ncol, w->nrow - h, w->ncol, w->nout, w->text[1], 0};
-    if (w->has_thread) {
-        pthread_mutex_lock(&w->mu);
-        w->job_done = 0;
-        w->job_ready = 1;
-        pthread_cond_broadcast(&w->cv);
+    pthread_mutex_lock(&w->mu);
+    if (self || w->nfill - w->nwritten >= CSV_BEHIND) {
+        c->state = SLOT_BUSY;
         pthread_mutex_unlock(&w->mu);
+        fmt_chunk(c, w->ncol, w->nout);
+        pthread_mutex_lock(&w->mu);
+        c->state = SLOT_DONE;
     } else {
-        fmt_rows(&w->job[0]);
+        c->state = SLOT_FILLED;
     }
-    fmt_rows(&w->job[1]);
-    w->pending = 1;
-    w->cur ^= 1;
-    w->nrow = 0;
-    if (wait)
-        csv_drain(w);
+    pthread_cond_broadcast(&w->cv);
+    w->nfill++;
+    csv_slot *next = &w->slot[w->nfill % CSV_SLOTS];
+    while (next->state != SLOT_FREE)
+        pthread_cond_wait(&w->cv, &w->mu);
+    next->nrow = 0;
+    w->failed_seen = w->failed;
+    pthread_mutex_unlock(&w->mu);
 }
-
-static void csv_flush(csv_writer *w) { csv_dispatch(w, 1); }
 
 int modal_sim_csv_sample(void *ctx, size_t k, double t, const double *x, const double *v,
                          const double *a, size_t nout)
@@ -343,20 +361,30 @@ int modal_sim_csv_sample(void *ctx, size_t k, double t, const double *x, const d
     csv_writer *w = ctx;
     if (nout != w->nout)
         return 1;
-    double *row = w->vals[w->cur] + w->nrow * w->ncol;
+    csv_slot *c = &w->slot[w->nfill % CSV_SLOTS];
+    double *row = c->vals + c->nrow * w->ncol;
     row[0] = t;
     memcpy(row + 1, x, nout * sizeof(double));
     memcpy(row + 1 + nout, v, nout * sizeof(double));
     memcpy(row + 1 + 2 * nout, a, nout * sizeof(double));
-    if (++w->nrow == CSV_CHUNK)
-        csv_dispatch(w, 0);
-    return w->failed;
+    if (++c->nrow == CSV_CHUNK)
+        csv_submit(w, 0);
+    return w->failed_seen;
 }
 
+/* The last (partial) chunk, then wait until the helper wrote everything. */
 int modal_sim_csv_finish(modal_sim_csv *w)
 {
-    csv_flush(w);
+    if (w->slot[w->nfill % CSV_SLOTS].nrow > 0)
+        csv_submit(w, 1);
+    if (w->has_thread) {
+        pthread_mutex_lock(&w->mu);
+        while (w->nwritten != w->nfill)
+            pthread_cond_wait(&w->cv, &w->mu);
+        w->failed_seen = w->failed;
+        pthread_mutex_unlock(&w->mu);
+    }
     if (fflush(w->f) != 0)
-        w->failed = 1;
-    return w->failed ? MODAL_EIO : MODAL_OK;
+        w->failed_seen = 1;
+    return w->failed_seen ? MODAL_EIO : MODAL_OK;
 }

@@ -131,3 +131,12 @@ fi
 # an unknown section is refused even when no key follows it
 printf '[seat]\nmass = 90\n[sea]\n' > "$T/empty_sec.ini"
 check_fails empty_unknown_section 2 "empty_sec.ini:3: unknown section \[sea\] \(did you mean \[seat\]\?\)" modes "$T/empty_sec.ini"
+
+# -o onto a device writes to it and leaves it a device (no rename over /dev/null)
+check_ok output_dev_null modes "$P" --format csv -o /dev/null
+[ -c /dev/null ] && ok dev_null_still_device || notok dev_null_still_device "/dev/null replaced"
+if [ -c /dev/full ]; then
+  check_fails output_dev_full 1 "cannot write to /dev/full" modes "$P" -o /dev/full
+  [ -c /dev/full ] && ok dev_full_still_device || notok dev_full_still_device "/dev/full replaced"
+fi
+check_fails output_is_directory 2 "is a directory" modes "$P" -o "$T"
