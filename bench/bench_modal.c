@@ -198,6 +198,11 @@ static int timed(bench *b, part_fn fn, double *median_s)
     for (int r = 0; r < b->repeat; r++) {
         modal_error err;
         modal_error_clear(&err);
+        /* `modal step -o` writes a new file (temporary + rename); truncating the
+         * previous run's 13.7 MB inside the timed region would cost ~4 ms that
+         * the command never pays */
+        if (fn == part_step)
+            remove(b->step_csv);
         double t0 = now();
         if (fn(b, &err) != 0)
             return 1;
