@@ -60,6 +60,16 @@ void modal_modes_destroy(modal_modes *md); /* NULL is a no-op */
  * damped part are NULL / 0. */
 modal_modes *modal_modes_create_undamped(const modal_model *m, modal_error *err);
 
+/* Kinetic-energy shares of nmodes mode shapes phi (n x nmodes, column-major,
+ * mass-normalised or not): energy[k * MODAL_NGROUPS + g] = share of group g in
+ * mode k, sum M_ii phi_ik^2 over the group's DOFs, averaged over each run of
+ * equal cluster ids and normalised to sum 1; group[k] (may be NULL) gets the
+ * largest.  For a cluster spanning an eigenspace the result is the same for
+ * any orthonormal basis of it: the average is the trace of the projector
+ * onto the eigenspace weighted by the group's masses. */
+void modal_modes_energy(const modal_model *m, const double *phi, const int *cluster,
+                        size_t nmodes, double *energy, int *group);
+
 /* Index of the lowest mode whose dominant group is `group`, or -1. */
 int modal_modes_first_of_group(const modal_modes *md, int group);
 

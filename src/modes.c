@@ -92,40 +92,41 @@ static void make_clusters(modal_modes *md)
     }
 }
 
-/* Kinetic-energy share per group, averaged over each cluster (basis-invariant). */
-static void energy_shares(const modal_model *m, modal_modes *md)
+void modal_modes_energy(const modal_model *m, const double *phi, const int *cluster,
+                        size_t nmodes, double *energy, int *group)
 {
     size_t n = m->n, ng = MODAL_NGROUPS;
-    memset(md->energy, 0, n * ng * sizeof *md->energy);
-    for (size_t k = 0; k < n; k++)
+    memset(energy, 0, nmodes * ng * sizeof *energy);
+    for (size_t k = 0; k < nmodes; k++)
         for (size_t i = 0; i < n; i++) {
-            double v = md->phi[i + n * k];
-            md->energy[k * ng + (size_t)m->dofs[i].group] += m->dofs[i].mass * v * v;
+            double v = phi[i + n * k];
+            energy[k * ng + (size_t)m->dofs[i].group] += m->dofs[i].mass * v * v;
         }
-    for (size_t k = 0; k < n;) {
+    for (size_t k = 0; k < nmodes;) { /* average over each run of equal cluster ids */
         size_t end = k;
-        while (end < n && md->cluster[end] == md->cluster[k])
+        while (end < nmodes && cluster[end] == cluster[k])
             end++;
         for (size_t g = 0; g < ng; g++) {
             double s = 0.0;
             for (size_t j = k; j < end; j++)
-                s += md->energy[j * ng + g];
+                s += energy[j * ng + g];
             for (size_t j = k; j < end; j++)
-                md->energy[j * ng + g] = s / (double)(end - k);
+                energy[j * ng + g] = s / (double)(end - k);
         }
         k = end;
     }
-    for (size_t k = 0; k < n; k++) {
+    for (size_t k = 0; k < nmodes; k++) {
         double tot = 0.0;
         int best = 0;
         for (size_t g = 0; g < ng; g++)
-            tot += md->energy[k * ng + g];
+            tot += energy[k * ng + g];
         for (size_t g = 0; g < ng; g++) {
-            md->energy[k * ng + g] /= tot;
-            if (md->energy[k * ng + g] > md->energy[k * ng + (size_t)best])
+            energy[k * ng + g] /= tot;
+            if (energy[k * ng + g] > energy[k * ng + (size_t)best])
                 best = (int)g;
         }
-        md->group[k] = best;
+        if (group)
+            group[k] = best;
     }
 }
 
@@ -150,7 +151,7 @@ modal_modes *modal_modes_create_undamped(const modal_model *m, modal_error *err)
         return NULL;
     }
     make_clusters(md);
-    energy_shares(m, md);
+    modal_modes_energy(m, md->phi, md->cluster, md->n, md->energy, md->group);
     for (size_t k = 0; k < md->n; k++) {
         md->f_damped_hz[k] = NAN;
         md->zeta[k] = NAN;

@@ -163,6 +163,55 @@ static void test_energy_shares(void **state)
     modal_model_destroy(m);
 }
 
+/* Energy shares must not depend on the basis LAPACK picks inside a repeated
+ * eigenspace: rotate every pair of vectors of each cluster and recompute.
+ * (Energy summed per group over the four occupants is itself invariant to
+ * rotations among the occupants' copies of a mode; the check below makes
+ * sure the rotation really mixes DOFs.) */
+static void test_energy_basis_invariance(void **state)
+{
+    (void)state;
+    /* seats mounted at the centre of mass: the four occupants couple to body
+     * bounce only, through their sum, so every occupant mode has an exactly
+     * three-fold eigenvalue (the patterns orthogonal to the sum) */
+    const char *sets[] = {"seat.x=0", "seat.y=0", NULL};
+    modal_model *m = test_model(sets);
+    modal_modes *md = modes_of(m);
+    size_t n = md->n, ng = MODAL_NGROUPS;
+    double *rot = malloc(n * n * sizeof *rot), *e = malloc(n * ng * sizeof *e);
+    memcpy(rot, md->phi, n * n * sizeof *rot);
+    int pairs = 0;
+    const double c = cos(0.7), s = sin(0.7);
+    for (size_t k = 0; k + 1 < n; k++) {
+        if (md->cluster[k] != md->cluster[k + 1])
+            continue;
+        for (size_t i = 0; i < n; i++) {
+            double a = rot[i + n * k], b = rot[i + n * (k + 1)];
+            rot[i + n * k] = c * a + s * b;
+            rot[i + n * (k + 1)] = -s * a + c * b;
+        }
+        pairs++;
+        k++;
+    }
+    assert_true(pairs >= 8); /* seat and seven body-part modes, each three-fold */
+    modal_modes_energy(m, rot, md->cluster, n, e, NULL);
+    for (size_t i = 0; i < n * ng; i++)
+        assert_close(e[i], md->energy[i], 1e-12);
+    /* the rotation is not trivial: the energy of single DOFs (one occupant's
+     * parts) does move between the rotated vectors */
+    double change = 0;
+    for (size_t k = 0; k < n; k++)
+        for (size_t i = 0; i < n; i++) {
+            double a = md->phi[i + n * k], b = rot[i + n * k];
+            change = fmax(change, m->dofs[i].mass * fabs(a * a - b * b));
+        }
+    assert_true(change > 1e-3);
+    free(rot);
+    free(e);
+    modal_modes_destroy(md);
+    modal_model_destroy(m);
+}
+
 /* A V = V diag(lambda), V V^-1 = I, and every eigenvalue matched: each mode
  * gets a complex pair or two real eigenvalues. */
 static void test_damped_decomposition(void **state)
@@ -236,6 +285,7 @@ int main(void)
         cmocka_unit_test(test_quarter_car),
         cmocka_unit_test(test_paper_vehicle_residuals),
         cmocka_unit_test(test_energy_shares),
+        cmocka_unit_test(test_energy_basis_invariance),
         cmocka_unit_test(test_damped_decomposition),
         cmocka_unit_test(test_rigid_body_modes),
     };
