@@ -1,5 +1,6 @@
 /* cli.c - shared command-line layer: options, errors, atomic output files. */
 #include "cli.h"
+#include "modal_sweep.h"
 
 #include <errno.h>
 #include <limits.h>
@@ -304,6 +305,20 @@ void cli_output_abort(cli_output *o)
     free(o->tmp);
     free(o->path);
     memset(o, 0, sizeof *o);
+}
+
+int cli_sweep_criterion(const char *name, int maximize, int with_step, int *crit)
+{
+    const char *opt = maximize ? "maximize" : "minimize";
+    if (!name)
+        name = "head_aw_max";
+    *crit = modal_sweep_criterion_lookup(name);
+    if (*crit < 0)
+        return cli_usage_error("--%s '%s': unknown criterion (expected a result column such as "
+                               "head_aw_max, seat_aw_max, head1_aw, f_head_hz)", opt, name);
+    if (strcmp(name, "head_acc_peak") == 0 && !with_step)
+        return cli_usage_error("--%s head_acc_peak needs --with-step", opt);
+    return 0;
 }
 
 void cli_progress(const char *what, size_t done, size_t total)

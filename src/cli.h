@@ -94,6 +94,11 @@ int cli_output_open(cli_output *o, const char *path);   /* 0 or exit code */
 int cli_output_commit(cli_output *o);                   /* 0 or exit code */
 void cli_output_abort(cli_output *o);
 
+/* The --minimize/--maximize criterion of sweep and compare: name (NULL for
+ * head_aw_max) to an id in *crit; head_acc_peak needs the step run.
+ * 0, or 2 after a message. */
+int cli_sweep_criterion(const char *name, int maximize, int with_step, int *crit);
+
 /* Print a line of the progress bar on stderr if it is a terminal. */
 void cli_progress(const char *what, size_t done, size_t total);
 

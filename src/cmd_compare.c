@@ -146,15 +146,8 @@ static int load_designs(compare_cli *s)
     int st = modal_sweep_opts_check(&s->o, &err);
     if (st != MODAL_OK)
         return cli_fail(&err, st);
-    const char *cname = s->crit_name ? s->crit_name : "head_aw_max";
-    s->crit = modal_sweep_criterion_lookup(cname);
-    if (s->crit < 0)
-        return cli_usage_error("--%s '%s': unknown criterion (expected a result column such as "
-                               "head_aw_max, seat_aw_max, head1_aw, f_head_hz)",
-                               s->maximize ? "maximize" : "minimize", cname);
-    if (strcmp(cname, "head_acc_peak") == 0 && !s->o.with_step)
-        return cli_usage_error("--%s head_acc_peak needs --with-step",
-                               s->maximize ? "maximize" : "minimize");
+    if (cli_sweep_criterion(s->crit_name, s->maximize, s->o.with_step, &s->crit) != 0)
+        return 2;
     s->ncols = modal_sweep_ncriteria() - (s->o.with_step ? 0 : 1);
     return 0;
 }

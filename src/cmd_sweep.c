@@ -378,15 +378,8 @@ static int check_setup(sweep_cli *s, const modal_params *p, writer *w, size_t *f
         st = modal_sweep_opts_check(&s->o, &err);
     if (st != MODAL_OK)
         return cli_fail(&err, st);
-    const char *cname = s->crit_name ? s->crit_name : "head_aw_max";
-    w->crit = modal_sweep_criterion_lookup(cname);
-    if (w->crit < 0)
-        return cli_usage_error("--%s '%s': unknown criterion (expected a result column such as "
-                               "head_aw_max, seat_aw_max, head1_aw, f_head_hz)",
-                               s->maximize ? "maximize" : "minimize", cname);
-    if (strcmp(cname, "head_acc_peak") == 0 && !s->o.with_step)
-        return cli_usage_error("--%s head_acc_peak needs --with-step",
-                               s->maximize ? "maximize" : "minimize");
+    if (cli_sweep_criterion(s->crit_name, s->maximize, s->o.with_step, &w->crit) != 0)
+        return 2;
     w->maximize = s->maximize;
     size_t total = modal_sweep_noptions(s->axes, s->naxes);
     *first = 0;

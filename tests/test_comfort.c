@@ -88,15 +88,6 @@ static void one_init(one_model *s, double mass, double fn_hz, double zeta)
     s->m.road_side[2] = s->m.road_side[3] = 1;
 }
 
-static modal_modes *modes_of(const modal_model *m)
-{
-    modal_error err;
-    modal_modes *md = modal_modes_create(m, &err);
-    if (!md)
-        fail_msg("modes: %s", err.msg);
-    return md;
-}
-
 static modal_comfort_result eval1(const modal_model *m, const modal_modes *md,
                                   const modal_comfort_opts *o, double gd0, double w, double v)
 {

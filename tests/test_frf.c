@@ -53,15 +53,6 @@ static double complex one_dof(size_t i, double f)
     return (wk[i] + I * w * wc[i]) / (wk[i] - w * w * wm[i] + I * w * wc[i]);
 }
 
-static modal_modes *modes_of(const modal_model *m)
-{
-    modal_error err;
-    modal_modes *md = modal_modes_create(m, &err);
-    if (!md)
-        fail_msg("modes: %s", err.msg);
-    return md;
-}
-
 typedef int (*frf_fn)(const modal_model *, const modal_modes *, const modal_frf_spec *,
                       const double *, size_t, double complex *, modal_frf_ws *, modal_error *);
 

@@ -24,15 +24,6 @@ static void small_init(small_model *s, size_t n)
     s->m.C = s->C;
 }
 
-static modal_modes *modes_of(const modal_model *m)
-{
-    modal_error err;
-    modal_modes *md = modal_modes_create(m, &err);
-    if (!md)
-        fail_msg("modes: %s", err.msg);
-    return md;
-}
-
 static void test_one_dof_underdamped(void **state)
 {
     (void)state;

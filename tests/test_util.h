@@ -40,4 +40,14 @@ static inline modal_model *test_model(const char *const *sets)
     return m;
 }
 
+/* Undamped and damped modes of m, failing the test with the reason. */
+static inline modal_modes *modes_of(const modal_model *m)
+{
+    modal_error err;
+    modal_modes *md = modal_modes_create(m, &err);
+    if (!md)
+        fail_msg("modes: %s", err.msg);
+    return md;
+}
+
 #endif
