@@ -41,6 +41,7 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 #include "modal_status.h"
 
 enum modal_road_kind {
@@ -78,6 +79,10 @@ modal_road *modal_road_create_profile(const double *s, const double *left,
  * per line, '#' comments and blank lines skipped.  Errors (MODAL_EIO for an
  * unreadable file, MODAL_EINPUT naming file:line) in err. */
 modal_road *modal_road_read_profile(const char *path, modal_error *err);
+
+/* The same from an open stream (not closed); `name` is used in messages.
+ * read_profile is this on fopen(path). */
+modal_road *modal_road_read_profile_stream(FILE *f, const char *name, modal_error *err);
 
 /* Parse a spec string (see top).  speed (m/s) converts time= to distance;
  * length (m) is how far the road must reach (random roads: v*T + wheelbase).

@@ -299,11 +299,18 @@ static int grow_push(grow *g, const double *v)
 modal_road *modal_road_read_profile(const char *path, modal_error *err)
 {
     FILE *f = fopen(path, "r");
-    if (!f) {
-        modal_error_set(err, MODAL_EIO, "road profile '%s': cannot open: %s", path,
+    if (!f) { /* the user named the file: bad input, not an internal failure */
+        modal_error_set(err, MODAL_EINPUT, "road profile '%s': cannot open: %s", path,
                         strerror(errno));
         return NULL;
     }
+    modal_road *r = modal_road_read_profile_stream(f, path, err);
+    fclose(f);
+    return r;
+}
+
+modal_road *modal_road_read_profile_stream(FILE *f, const char *path, modal_error *err)
+{
     grow g = {0};
     modal_road *r = NULL;
     char line[4096];
@@ -345,7 +352,7 @@ modal_road *modal_road_read_profile(const char *path, modal_error *err)
         }
     }
     if (ferror(f)) {
-        modal_error_set(err, MODAL_EIO, "%s: read error", path);
+        modal_error_set(err, MODAL_EINPUT, "%s: cannot read: %s", path, strerror(errno));
         goto done;
     }
     if (g.n < 2) {
@@ -354,7 +361,6 @@ modal_road *modal_road_read_profile(const char *path, modal_error *err)
     }
     r = modal_road_create_profile(g.s, g.l, ncol == 3 ? g.r : NULL, g.n, err);
 done:
-    fclose(f);
     free(g.s); free(g.l); free(g.r);
     return r;
 }

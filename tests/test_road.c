@@ -141,7 +141,17 @@ static void test_profile_csv(void **st)
     assert_non_null(strstr(err.msg, ":2:"));
     unlink(p);
     assert_null(modal_road_read_profile("/nonexistent/profile.csv", &err));
-    assert_int_equal(err.status, MODAL_EIO);
+    assert_int_equal(err.status, MODAL_EINPUT); /* the user named it: exit status 2 */
+    assert_non_null(strstr(err.msg, "cannot open"));
+    /* the stream layer: the same parser on an open FILE* */
+    FILE *f = tmpfile();
+    assert_non_null(f);
+    fputs("distance,elevation\n0,0\n10,0.01\n20,-0.02\n", f);
+    rewind(f);
+    modal_road *r = modal_road_read_profile_stream(f, "stream", &err);
+    assert_non_null(r);
+    modal_road_destroy(r);
+    fclose(f);
 }
 
 /* The synthesized profile's PSD against the class PSD: Welch estimate
