@@ -148,8 +148,9 @@ static void test_profile_csv(void **st)
     assert_non_null(f);
     fputs("distance,elevation\n0,0\n10,0.01\n20,-0.02\n", f);
     rewind(f);
-    modal_road *r = modal_road_read_profile_stream(f, "stream", &err);
+    r = modal_road_read_profile_stream(f, "stream", &err);
     assert_non_null(r);
+    assert_close(modal_road_length(r), 20.0, 0.0);
     modal_road_destroy(r);
     fclose(f);
 }
