@@ -14,10 +14,10 @@
 
 /* One occupant element (ab1..ab8): stiffness, cubic stiffness, damping. */
 #define ELEM(id, key, sym, k, c, what) \
-    {id##_K, "occupant", key "_stiffness", "N/m", "k_" sym, "stiffness " what, k, S, NN}, \
+    {id##_K, "occupant", key "_stiffness", "N/m", "k_" sym, "stiffness, " what, k, S, NN}, \
     {id##_K3, "occupant", key "_stiffness_cubic", "N/m^3", "B_" sym, \
      "cubic stiffness, " what, 0.0, S, RE}, \
-    {id##_C, "occupant", key "_damping", "N s/m", "c_" sym, "damping " what, c, S, NN}
+    {id##_C, "occupant", key "_damping", "N s/m", "c_" sym, "damping, " what, c, S, NN}
 
 static const modal_param_def schema[MODAL_NPARAMS] = {
     {MODAL_P_SPEED, "vehicle", "speed", "m/s", "v", "forward speed", 20.0, G, POS},
@@ -50,7 +50,7 @@ static const modal_param_def schema[MODAL_NPARAMS] = {
     {MODAL_P_TORSO_MASS, "occupant", "torso_mass", "kg", "m_ab5", "torso mass", 33.33, S, POS},
     {MODAL_P_BACK_MASS, "occupant", "back_mass", "kg", "m_ab6", "back mass", 6.94, S, POS},
     {MODAL_P_HEAD_MASS, "occupant", "head_mass", "kg", "m_ab7", "head mass", 5.55, S, POS},
-    ELEM(MODAL_P_AB1, "cushion", "ab1", 19325.0, 463.0, "of the cushion (seat to pelvis)"),
+    ELEM(MODAL_P_AB1, "cushion", "ab1", 19325.0, 463.0, "cushion (seat to pelvis)"),
     ELEM(MODAL_P_AB2, "pelvis_abdomen", "ab2", 1035.0, 225.0, "pelvis to abdomen"),
     ELEM(MODAL_P_AB3, "abdomen_diaphragm", "ab3", 1052.0, 354.0, "abdomen to diaphragm"),
     ELEM(MODAL_P_AB4, "diaphragm_thorax", "ab4", 845.0, 237.0, "diaphragm to thorax"),
