@@ -69,17 +69,18 @@ run: deps
 	./$(BUILD)/modal data/params.ini
 
 # Unit tests (plain build), the same unit tests under ASan+UBSan, then the
-# command-line tests against the built binary.
+# command-line tests against the built binary and against the sanitized one.
 test: deps
 	@$(MAKE) --no-print-directory build unit
 	@$(MAKE) --no-print-directory BUILD=$(SAN_BUILD) OPT="$(SAN_OPT)" unit
 	@$(MAKE) --no-print-directory cli-test
+	@$(MAKE) --no-print-directory BUILD=$(SAN_BUILD) OPT="$(SAN_OPT)" cli-test
 
 unit: $(TEST_BIN)
 	@sh tests/run_unit.sh $(TEST_BIN)
 
 cli-test: $(BUILD)/modal
-	@MODAL=$(abspath $(BUILD)/modal) sh tests/cli/run.sh
+	@MODAL=$(abspath $(BUILD)/modal) MODAL_PLOTS=$(abspath plots) sh tests/cli/run.sh
 
 # bench/bench_modal.c times the core in-process; bench/run.sh runs it beside
 # the SciPy implementation in bench/ and compares numbers and times.
