@@ -32,6 +32,7 @@
 #define MODAL_SWEEP_H
 
 #include <signal.h>
+#include <stdatomic.h>
 #include <stddef.h>
 #include "modal_comfort.h"
 #include "modal_params.h"
@@ -184,7 +185,7 @@ typedef int (*modal_sweep_row_fn)(void *ctx, const modal_sweep_result *row);
  * delivered).  Memory is bounded by the number of threads, not by count. */
 int modal_sweep_run(const modal_params *base, const modal_sweep_axis *axes, size_t naxes,
                     size_t first, size_t count, const modal_sweep_opts *o,
-                    modal_sweep_row_fn fn, void *ctx, const volatile sig_atomic_t *stop,
+                    modal_sweep_row_fn fn, void *ctx, const atomic_int *stop,
                     modal_error *err);
 
 #endif

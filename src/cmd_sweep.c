@@ -228,12 +228,12 @@ static void json_values(writer *w, const modal_sweep_result *r)
     fputc('}', w->f);
 }
 
-static volatile sig_atomic_t interrupted;
+static atomic_int interrupted; /* lock-free: safe in the handler, race-free in workers */
 
 static void on_sigint(int sig)
 {
     (void)sig;
-    interrupted = 1;
+    atomic_store(&interrupted, 1);
 }
 
 static void track_best(writer *w, const modal_sweep_result *r)
@@ -262,7 +262,7 @@ static int on_row(void *ctx, const modal_sweep_result *r)
     track_best(w, r);
     if (w->progress)
         cli_progress("sweep", ++w->done, w->total);
-    return interrupted != 0;
+    return atomic_load(&interrupted) != 0;
 }
 
 /* ---- header and footer -------------------------------------------------------- */
@@ -423,7 +423,7 @@ static int run_sweep(cli_common *c, sweep_cli *s, writer *w, size_t first, size_
     sa.sa_handler = on_sigint;
     sigemptyset(&sa.sa_mask);
     sa.sa_flags = SA_RESTART;
-    interrupted = 0;
+    atomic_store(&interrupted, 0);
     sigaction(SIGINT, &sa, &old);
     modal_error err;
     modal_error_clear(&err);

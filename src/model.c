@@ -190,6 +190,21 @@ static void assemble(modal_model *m)
     }
 }
 
+static int matrices_finite(const modal_model *m)
+{
+    size_t nn = m->n * m->n, nr = m->n * MODAL_NROAD;
+    for (size_t i = 0; i < nn; i++)
+        if (!isfinite(m->M[i]) || !isfinite(m->K[i]) || !isfinite(m->C[i]))
+            return 0;
+    for (size_t i = 0; i < nr; i++)
+        if (!isfinite(m->Kt[i]) || !isfinite(m->Ct[i]))
+            return 0;
+    for (size_t i = 0; i < m->n; i++)
+        if (!isfinite(m->q_static[i]))
+            return 0;
+    return 1;
+}
+
 static int alloc_model(modal_model *m, size_t ndof_max, size_t nelem_max)
 {
     size_t nn = ndof_max * ndof_max;
@@ -236,6 +251,12 @@ modal_model *modal_model_create(const modal_params *p, modal_error *err)
     if (modal_model_solve_statics(m, err) != MODAL_OK)
         goto fail;
     assemble(m);
+    if (!matrices_finite(m)) {
+        modal_error_set(err, MODAL_EINPUT, "the parameters overflow the model matrices (a value "
+                        "near 1e308?): every mass, stiffness and damping must be a realistic "
+                        "finite number");
+        goto fail;
+    }
     return m;
 fail:
     modal_model_destroy(m);

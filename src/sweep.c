@@ -1,7 +1,9 @@
 /* sweep.c - parameter sweeps over a pthreads worker pool (contract in
  * modal_sweep.h). */
+#define _GNU_SOURCE /* sched_getaffinity, CPU_COUNT */
 #include "modal_sweep.h"
 
+#include <sched.h>
 #include <errno.h>
 #include <math.h>
 #include <pthread.h>
@@ -281,6 +283,11 @@ int modal_sweep_validate(const modal_params *base, const modal_sweep_axis *axes,
         st = modal_sweep_option_apply(p, axes, naxes, k, &e);
         if (st == MODAL_OK)
             st = modal_params_validate(p, &e);
+        if (st == MODAL_OK) { /* statics and matrices too (~30 us): no failure mid-sweep */
+            modal_model *m = modal_model_create(p, &e);
+            st = m ? MODAL_OK : (e.status ? e.status : MODAL_EINTERNAL);
+            modal_model_destroy(m);
+        }
         if (st != MODAL_OK) {
             char what[256];
             describe_option(what, sizeof what, axes, naxes, k);
@@ -555,6 +562,11 @@ void modal_sweep_ws_destroy(modal_sweep_ws *ws)
     free(ws);
 }
 
+/* The lowest mode the group dominates, as in the summary of `modal modes`.
+ * Where two modes veer (e.g. seat and body bounce near seat.stiffness 14000 N/m
+ * on the paper's car) they mix and swap their dominant group, so the column
+ * jumps between mode families there; any single-mode label does (the mode of
+ * largest share and a share threshold were tried: both jump elsewhere). */
 static double mode_frequency(const modal_modes *md, int group)
 {
     int k = modal_modes_first_of_group(md, group);
@@ -699,7 +711,7 @@ typedef struct pool {
     const modal_sweep_axis *axes;
     size_t naxes;
     const modal_sweep_opts *opts;
-    const volatile sig_atomic_t *stop;
+    const atomic_int *stop;
     size_t end;              /* one past the last option */
     size_t window;           /* rows in flight at most */
     pthread_mutex_t mu;
@@ -725,7 +737,7 @@ typedef struct worker {
 
 static int stop_requested(const pool *pl)
 {
-    return pl->stop && *pl->stop;
+    return pl->stop && atomic_load(pl->stop);
 }
 
 /* One option into r; the same code for one thread or many. */
@@ -869,6 +881,9 @@ static int run_serial(pool *pl, worker *w, size_t first, modal_sweep_row_fn fn, 
 static size_t thread_count(const modal_sweep_opts *o, size_t count)
 {
     long n = o->nthreads;
+    cpu_set_t set; /* the cores this process may use (taskset, Slurm cpusets) */
+    if (n <= 0 && sched_getaffinity(0, sizeof set, &set) == 0)
+        n = CPU_COUNT(&set);
     if (n <= 0)
         n = sysconf(_SC_NPROCESSORS_ONLN);
     if (n < 1)
@@ -916,7 +931,7 @@ static int run_threads(pool *pl, worker *w, size_t nw, size_t first, modal_sweep
 
 int modal_sweep_run(const modal_params *base, const modal_sweep_axis *axes, size_t naxes,
                     size_t first, size_t count, const modal_sweep_opts *o,
-                    modal_sweep_row_fn fn, void *ctx, const volatile sig_atomic_t *stop,
+                    modal_sweep_row_fn fn, void *ctx, const atomic_int *stop,
                     modal_error *err)
 {
     size_t total = modal_sweep_noptions(axes, naxes);

@@ -338,7 +338,7 @@ static int collect_row(void *ctx, const modal_sweep_result *r)
 }
 
 static int run(const modal_sweep_axis *ax, size_t nax, size_t first, size_t count, int threads,
-               collect *c, const volatile sig_atomic_t *stop)
+               collect *c, const atomic_int *stop)
 {
     modal_params *p = modal_params_create();
     modal_sweep_opts o;
@@ -375,6 +375,25 @@ static void test_threads_identical_in_order(void **state)
     modal_sweep_axis_clear(&ax[1]);
 }
 
+/* More options than the pool's window of slots (4 per thread + 4): slots are
+ * reused and workers wait for the writer; rows must still come in order and
+ * equal the serial ones bit for bit. */
+static void test_threads_reuse_slots(void **state)
+{
+    (void)state;
+    modal_sweep_axis ax[1];
+    make_axis(&ax[0], "seat.stiffness=8000:30000:60");
+    static collect serial, threaded;
+    assert_int_equal(run(ax, 1, 0, 60, 1, &serial, NULL), MODAL_OK);
+    assert_int_equal(run(ax, 1, 0, 60, 2, &threaded, NULL), MODAL_OK);
+    assert_int_equal(threaded.n, 60);
+    for (size_t k = 0; k < 60; k++) {
+        assert_int_equal(threaded.rows[k].index, k);
+        assert_memory_equal(&serial.rows[k], &threaded.rows[k], sizeof serial.rows[k]);
+    }
+    modal_sweep_axis_clear(&ax[0]);
+}
+
 static void test_shards_union_is_full(void **state)
 {
     (void)state;
@@ -407,7 +426,7 @@ static void test_stop(void **state)
     assert_int_equal(c.n, 2);
     assert_int_equal(c.rows[1].index, 1);
     c.stop_after = 0;
-    static volatile sig_atomic_t flag = 1; /* as after SIGINT: no new option starts */
+    static atomic_int flag = 1; /* as after SIGINT: no new option starts */
     assert_int_equal(run(&ax, 1, 0, 9, 2, &c, &flag), MODAL_EINTERRUPTED);
     assert_int_equal(c.n, 0);
     assert_int_equal(run(&ax, 1, 0, 9, 1, &c, &flag), MODAL_EINTERRUPTED);
@@ -434,6 +453,7 @@ int main(void)
         cmocka_unit_test(test_evaluate_matches_modules),
         cmocka_unit_test(test_evaluate_empty_seat_and_step),
         cmocka_unit_test(test_threads_identical_in_order),
+        cmocka_unit_test(test_threads_reuse_slots),
         cmocka_unit_test(test_shards_union_is_full),
         cmocka_unit_test(test_stop),
     };

@@ -140,3 +140,4 @@ if [ -c /dev/full ]; then
   [ -c /dev/full ] && ok dev_full_still_device || notok dev_full_still_device "/dev/full replaced"
 fi
 check_fails output_is_directory 2 "is a directory" modes "$P" -o "$T"
+check_fails overflow_value 2 "overflow the model matrices" modes "$P" --set seat.stiffness=1e308

@@ -137,3 +137,10 @@ else
     notok sweep_sigint_valid_csv "status $rc; $(head -c 200 "$T/int.err")"
 fi
 ls "$T"/int.csv.tmp.* >/dev/null 2>&1 && notok sweep_sigint_no_tmp "temporary file left" || ok sweep_sigint_no_tmp
+
+# an option that passes the value checks but has no static equilibrium is refused
+# before any work starts, naming the option, and leaves no file
+check_fails sweep_unstable_option 2 "--vary option 2 \(seat.stiffness_cubic=-1000000000\): static equilibrium under gravity is unstable" \
+  sweep "$P" --vary seat.stiffness_cubic=0,-1e9,0 --format csv -o "$T/unstable.csv"
+check_no_file sweep_unstable_no_file "$T/unstable.csv"
+check_fails sweep_overflow_option 2 "--vary option 1 .*overflow the model matrices" sweep "$P" --vary seat.stiffness=1e308,1
