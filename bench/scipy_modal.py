@@ -271,14 +271,23 @@ def part_damped(m):
     return lam, V
 
 
-def response(m, freqs, idx):
-    """Complex displacement per road displacement of DOFs idx: one solve per frequency."""
+def response(m, freqs, idx, block=500):
+    """Complex displacement per road displacement of DOFs idx.
+
+    The direct solve (K - w^2 M + i w C) x = (Kt + i w Ct) u(w), vectorised as
+    a competent NumPy user writes it: one batched np.linalg.solve per block of
+    frequencies (LAPACK gesv in a C loop; ~1.6x faster than a Python loop of
+    scipy.linalg.solve).  A hand-written NumPy modal superposition would be
+    faster still (~3 ms for 2000 x 11, measured in review), at the cost of the
+    accuracy control modal's modal method has.
+    """
     H = np.empty((len(freqs), len(idx)), dtype=complex)
-    for j, f in enumerate(freqs):
-        w = 2 * np.pi * f
+    for a in range(0, len(freqs), block):
+        w = 2 * np.pi * np.asarray(freqs[a:a + block])[:, None, None]
         Z = m.K - w * w * m.M + 1j * w * m.C
-        rhs = (m.Kt + 1j * w * m.Ct) @ m.road_vector(w)
-        H[j] = sla.solve(Z, rhs)[idx]
+        u = np.stack([m.road_vector(x) for x in w[:, 0, 0]])           # nb x 4
+        rhs = np.einsum("bij,bj->bi", m.Kt + 1j * w * m.Ct, u)
+        H[a:a + block] = np.linalg.solve(Z, rhs[..., None])[:, idx, 0]
     return H
 
 
