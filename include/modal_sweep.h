@@ -92,9 +92,10 @@ int modal_sweep_option_apply(modal_params *p, const modal_sweep_axis *axes, size
                              size_t k, modal_error *err);
 
 /* Check before any work that every option is a valid parameter set
- * (modal_params_set + modal_params_validate of each) and that no key is
- * varied twice.  The message names the option's values.  MODAL_EINPUT,
- * MODAL_ENOMEM. */
+ * (modal_params_set + modal_params_validate of each), that its model builds
+ * (statics solved: no unstable cubic spring, no free body, no overflow) and
+ * that no key is varied twice, so that a sweep cannot fail half-way.  The
+ * message names the option's values.  MODAL_EINPUT, MODAL_ENOMEM. */
 int modal_sweep_validate(const modal_params *base, const modal_sweep_axis *axes,
                          size_t naxes, modal_error *err);
 

@@ -286,6 +286,9 @@ int modal_sweep_validate(const modal_params *base, const modal_sweep_axis *axes,
         if (st == MODAL_OK) { /* statics and matrices too (~30 us): no failure mid-sweep */
             modal_model *m = modal_model_create(p, &e);
             st = m ? MODAL_OK : (e.status ? e.status : MODAL_EINTERNAL);
+            if (m && !m->static_solved) /* a floating design must not be "best" */
+                st = modal_error_set(&e, MODAL_EINPUT, "the stiffness set leaves a free body "
+                                     "(a rigid-body mode); a sweep compares supported designs");
             modal_model_destroy(m);
         }
         if (st != MODAL_OK) {

@@ -144,3 +144,5 @@ check_fails sweep_unstable_option 2 "--vary option 2 \(seat.stiffness_cubic=-100
   sweep "$P" --vary seat.stiffness_cubic=0,-1e9,0 --format csv -o "$T/unstable.csv"
 check_no_file sweep_unstable_no_file "$T/unstable.csv"
 check_fails sweep_overflow_option 2 "--vary option 1 .*overflow the model matrices" sweep "$P" --vary seat.stiffness=1e308,1
+check_fails sweep_free_body_option 2 "--vary option 1 \(wheel.tyre_stiffness=0\): the stiffness set leaves a free body" \
+  sweep "$P" --vary wheel.tyre_stiffness=0,300000
