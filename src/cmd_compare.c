@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "cli_plot.h"
 #include "cmds.h"
 #include "modal_iso2631.h"
 #include "modal_sweep.h"
@@ -15,7 +16,7 @@ const char cmd_compare_usage[] =
     "                     [--speed V] [--road-case same|independent] [--weighting W]\n"
     "                     [--fmin F] [--fmax F] [--points N] [--with-step]\n"
     "                     [--minimize CRIT | --maximize CRIT] [--format text|csv|json]\n"
-    "                     [-o FILE] [--set K=V]...\n"
+    "                     [-o FILE] [--set K=V]... [--plot DIR]\n"
     "\n"
     "Evaluate every design as `modal sweep` evaluates an option: the lowest body-bounce,\n"
     "seat and head mode (undamped, Hz), the ISO 2631-1 a_w at every seat and head (m/s^2)\n"
@@ -26,7 +27,12 @@ const char cmd_compare_usage[] =
     "named below the table, and is the `best` column (1/0) of the CSV.\n"
     "\n"
     "CSV header: design,f_bounce_hz,f_seat_hz,f_head_hz,seat1_aw,...,head4_aw,\n"
-    "seat_aw_max,head_aw_max,seat_aw_mean,head_aw_mean(,head_acc_peak),best\n";
+    "seat_aw_max,head_aw_max,seat_aw_mean,head_aw_mean(,head_acc_peak),best\n"
+    "\n"
+    "--plot DIR also draws the designs side by side, as `modal plot compare` does\n"
+    "(DIR/compare_frf.png, DIR/compare_comfort.png and their CSV files), with the\n"
+    "same --set, --road and --speed; the other road and comfort options cannot be\n"
+    "drawn and are refused with --plot.\n";
 
 typedef struct compare_cli {
     cli_common c;
@@ -39,6 +45,7 @@ typedef struct compare_cli {
     int ncols;
     modal_params **params;
     modal_sweep_result *res;
+    const char *plot_dir; /* --plot DIR (NULL: no figures) */
 } compare_cli;
 
 /* ---- arguments --------------------------------------------------------------- */
@@ -61,6 +68,16 @@ static int compare_option(compare_cli *s, int argc, char **argv, int *i)
     const char *a = argv[*i];
     if (strcmp(a, "--with-step") == 0) {
         s->o.with_step = 1;
+        (*i)++;
+        return 1;
+    }
+    if (strcmp(a, "--plot") == 0 || strncmp(a, "--plot=", 7) == 0) {
+        const char *v = a[6] == '=' ? a + 7 : (*i + 1 < argc ? argv[++*i] : NULL);
+        if (!v || !*v) {
+            cli_usage_error("--plot needs a value (the directory for the figures)");
+            return -2;
+        }
+        s->plot_dir = v;
         (*i)++;
         return 1;
     }
@@ -309,6 +326,58 @@ static void write_json(FILE *f, const compare_cli *s, size_t best)
     fputs("}\n", f);
 }
 
+/* ---- figures (--plot DIR): `modal plot compare` run as a child ------------------ */
+
+/* Before any work: the options must be ones `modal plot compare` draws. */
+static int check_plot(const compare_cli *s)
+{
+    if (!s->plot_dir)
+        return 0;
+    modal_sweep_opts d;
+    modal_sweep_opts_default(&d);
+    const modal_comfort_opts *c = &s->o.comfort;
+    if (s->o.road_given == 2 || s->o.waviness != d.waviness || c->fmin != d.comfort.fmin ||
+        c->fmax != d.comfort.fmax || c->points != d.comfort.points ||
+        c->road_case != d.comfort.road_case || c->weighting != d.comfort.weighting)
+        return cli_usage_error("--plot %s: the figures are drawn for an ISO 8608 road class "
+                               "(--road) with the default comfort options: drop --road-gd, "
+                               "--road-w, --road-case, --weighting, --fmin, --fmax, --points",
+                               s->plot_dir);
+    return cli_plot_have_gnuplot();
+}
+
+static int plot_figures(const compare_cli *s)
+{
+    char exe[4096];
+    int rc = cli_plot_self(exe, sizeof exe);
+    if (rc != 0)
+        return rc;
+    cli_argv a = { 0 };
+    cli_argv_push(&a, "modal");
+    cli_argv_push(&a, "plot");
+    cli_argv_push(&a, "compare");
+    for (size_t d = 0; d < s->nfiles; d++)
+        cli_argv_push(&a, s->files[d]);
+    for (int k = 0; k < s->c.nsets; k++) {
+        cli_argv_push(&a, "--set");
+        cli_argv_push(&a, s->c.sets[k]);
+    }
+    if (s->o.road_given == 1) {
+        cli_argv_push(&a, "--road");
+        cli_argv_push(&a, s->o.road_class);
+    }
+    if (s->o.speed > 0.0) {
+        cli_argv_push(&a, "--speed");
+        cli_argv_pushf(&a, "%.17g", s->o.speed);
+    }
+    cli_argv_push(&a, "-o");
+    cli_argv_push(&a, s->plot_dir);
+    /* its list of files would mix with the table on stdout */
+    rc = cli_plot_run(exe, &a, "/dev/null");
+    cli_argv_free(&a);
+    return rc;
+}
+
 static int write_output(compare_cli *s)
 {
     size_t best = modal_sweep_best(s->res, s->nfiles, s->crit, s->maximize);
@@ -336,9 +405,13 @@ int cmd_compare(int argc, char **argv)
     if (rc == 0)
         rc = load_designs(&s);
     if (rc == 0)
+        rc = check_plot(&s);
+    if (rc == 0)
         rc = evaluate(&s);
     if (rc == 0)
         rc = write_output(&s);
+    if (rc == 0 && s.plot_dir)
+        rc = plot_figures(&s);
     for (size_t d = 0; s.params && d < s.nfiles; d++)
         modal_params_destroy(s.params[d]);
     free(s.params);

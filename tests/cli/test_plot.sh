@@ -59,6 +59,11 @@ gp script_sweep sweep.gp "$T/gp/sweep.png" 1200 900 \
   "datafile='$FIX/plot_sweep.csv'; xcol='seat.stiffness'; best_x=10000; best_v=0.5; best_name='head_aw_max'"
 gp script_sweep_two_keys sweep.gp "$T/gp/sweep2.png" 1200 900 \
   "datafile='$FIX/plot_sweep2.csv'; xcol='seat.stiffness'; ycol='seat.damping'; yvalues='100 500'"
+# the compare scripts: two "designs" from the fixtures, one with a head missing
+gp script_compare_frf compare_frf.gp "$T/gp/compare_frf.png" 1400 1000 \
+  "files='$FIX/plot_frf.csv $FIX/plot_frf.csv'; names='a.ini b.ini'; heads='1 2'; dheads='1,2 1'; titletext='fixture'"
+gp script_compare_comfort compare_comfort.gp "$T/gp/compare_comfort.png" 1400 800 \
+  "files='$FIX/plot_comfort.csv $FIX/plot_comfort.csv'; names='a.ini b.ini'; ymax=1; titletext='fixture'"
 gp script_size_override comfort.gp "$T/gp/small.png" 640 400 "datafile='$FIX/plot_comfort.csv'; width=640; height=400"
 
 # the checker itself rejects a blank picture and a wrong size
@@ -96,6 +101,35 @@ check_ok plot_paper_sweep_two_keys plot sweep "$DATA/params.ini" --vary seat.sti
   png_ok plot_paper_sweep_two_keys_png "$A/two/sweep.png" 1200 900
 check_ok plot_empty_seat plot frf "$DATA/params.ini" --set seat.2.occupied=false -o "$A/empty" &&
   png_ok plot_empty_seat_png "$A/empty/frf.png" 1400 1000
+
+# ---- design comparison: the paper's car against a softer seat, options passed to both
+"$MODAL" defaults --set seat.stiffness=9000 --set seat.damping=400 -o "$T/soft.ini" 2>/dev/null
+C=$T/cmp
+if check_ok plot_compare plot compare "$DATA/params.ini" "$T/soft.ini" --road B --speed 15 \
+     --set seat.3.damping=300 -o "$C"; then
+  png_ok plot_compare_png "$C/compare_frf.png" 1400 1000 "$C/compare_comfort.png" 1400 800
+  n=$(grep -c . "$T/out")
+  [ "$n" -eq 6 ] && ok plot_compare_listed || notok plot_compare_listed "$n files listed: $(tr '\n' ' ' <"$T/out")"
+  head -1 "$C/compare_1_frf.csv" | grep -q '^frequency_hz,.*head1_mag' && ok plot_compare_frf_csv ||
+    notok plot_compare_frf_csv "$(head -c 200 "$C/compare_1_frf.csv")"
+  "$MODAL" comfort "$T/soft.ini" --road B --speed 15 --set seat.3.damping=300 --format csv >"$T/soft_comfort.csv"
+  if cmp -s "$T/soft_comfort.csv" "$C/compare_2_comfort.csv"; then ok plot_compare_options_passed
+  else notok plot_compare_options_passed "$(sed -n 2p "$C/compare_2_comfort.csv") vs $(sed -n 2p "$T/soft_comfort.csv")"; fi
+fi
+# a design without a rear-left occupant: its head is left out, not an error
+"$MODAL" defaults --set seat.2.occupied=false -o "$T/empty2.ini" 2>/dev/null
+check_ok plot_compare_empty_seat plot compare "$DATA/params.ini" "$T/soft.ini" "$T/empty2.ini" -o "$C/empty" &&
+  png_ok plot_compare_empty_seat_png "$C/empty/compare_frf.png" 1400 1000 "$C/empty/compare_comfort.png" 1400 800
+# `modal compare --plot DIR` draws the same pictures from the same runs
+if check_ok compare_plot_option compare "$DATA/params.ini" "$T/soft.ini" --road B --speed 15 \
+     --set seat.3.damping=300 --plot "$C/opt"; then
+  png_ok compare_plot_option_png "$C/opt/compare_frf.png" 1400 1000 "$C/opt/compare_comfort.png" 1400 800
+  grep -q '^best (lowest head_aw_max)' "$T/out" && ! grep -q '\.png$' "$T/out" && ok compare_plot_option_table ||
+    notok compare_plot_option_table "$(tail -3 "$T/out")"
+  if [ -f "$C/compare_2_comfort.csv" ] && cmp -s "$C/compare_2_comfort.csv" "$C/opt/compare_2_comfort.csv"; then
+    ok compare_plot_option_same_csv
+  else notok compare_plot_option_same_csv "$(sed -n 2p "$C/opt/compare_2_comfort.csv")"; fi
+fi
 
 png_report
 
@@ -138,3 +172,15 @@ check_fails plot_wrong_csv 2 "no column 'location'" plot comfort --data "$FIX/pl
 check_fails plot_missing_csv 2 "cannot read '$T/none.csv'" plot comfort --data "$T/none.csv" -o "$T/x"
 touch "$T/afile"
 check_fails plot_dir_is_file 2 'not a directory|cannot create' plot comfort --data "$FIX/plot_comfort.csv" -o "$T/afile"
+check_fails plot_compare_one_design 2 'plot compare: give two or more parameter files \(got 1\)' plot compare "$DATA/params.ini" -o "$T/cmp1"
+check_no_file plot_compare_one_design_no_dir "$T/cmp1"
+check_fails plot_compare_missing_design 2 "cannot open parameter file '$T/nope.ini'" plot compare "$DATA/params.ini" "$T/nope.ini" -o "$T/cmp2"
+check_no_file plot_compare_missing_design_no_dir "$T/cmp2"
+printf '[seat]\nstiffness = -3\n' >"$T/neg.ini"
+check_fails plot_compare_bad_design 2 "neg\.ini.*seat\.stiffness" plot compare "$DATA/params.ini" "$T/neg.ini" -o "$T/cmp3"
+check_fails plot_compare_needs_dir 2 '-o DIR is required' plot compare "$DATA/params.ini" "$T/soft.ini"
+check_fails plot_compare_bad_option 2 'only --set, --road, --speed' plot compare "$DATA/params.ini" "$T/soft.ini" --vary seat.stiffness=1:2:3 -o "$T/cmp4"
+check_fails plot_compare_bad_road 2 "--road 'Z'" plot compare "$DATA/params.ini" "$T/soft.ini" --road Z -o "$T/cmp5"
+check_fails compare_plot_option_road_gd 2 '--plot .*drop --road-gd' compare "$DATA/params.ini" "$T/soft.ini" --road-gd 1e-4 --plot "$T/cmp6"
+check_no_file compare_plot_option_road_gd_no_dir "$T/cmp6"
+check_fails compare_plot_option_no_value 2 '--plot needs a value' compare "$DATA/params.ini" "$T/soft.ini" --plot
