@@ -200,6 +200,15 @@ int cli_parse_double(const char *opt, const char *s, double *out)
     return 0;
 }
 
+int cli_parse_positive(const char *opt, const char *s, const char *what, double *out)
+{
+    if (cli_parse_double(opt, s, out) != 0)
+        return 2;
+    if (*out <= 0.0)
+        return cli_usage_error("%s '%s': expected %s", opt, s, what);
+    return 0;
+}
+
 int cli_parse_int(const char *opt, const char *s, int *out)
 {
     char *end = NULL;

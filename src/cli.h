@@ -81,6 +81,9 @@ int cli_build(cli_common *c, modal_model **model, modal_modes **modes);
  * -2 on error, 0 on success. */
 int cli_parse_double(const char *opt, const char *s, double *out);
 int cli_parse_int(const char *opt, const char *s, int *out);
+/* A finite number > 0 for option `opt`, e.g. a speed or a time; `what` names
+ * it in the message ("a speed > 0 m/s"). */
+int cli_parse_positive(const char *opt, const char *s, const char *what, double *out);
 
 /* Output file that appears only when complete: writes go to a temporary file
  * beside `path` which cli_output_commit renames over it; cli_output_abort

@@ -85,12 +85,8 @@ static int speed_option(comfort_cli *o, const char *opt, const char *v)
 {
     if (strcmp(opt, "--speeds") == 0)
         return parse_speeds(v, o) ? -2 : 1;
-    if (cli_parse_double("--speed", v, &o->v0))
+    if (cli_parse_positive("--speed", v, "a speed > 0 m/s", &o->v0))
         return -2;
-    if (o->v0 <= 0.0) {
-        cli_usage_error("--speed '%s': expected a speed > 0 m/s", v);
-        return -2;
-    }
     o->speed_given = 1;
     return 1;
 }

@@ -61,12 +61,8 @@ static int frf_set(frf_opts *o, const char *opt, const char *v)
         if (cli_parse_int(opt, v, &o->points))
             return -2;
     } else if (strcmp(opt, "--speed") == 0) {
-        if (cli_parse_double(opt, v, &o->speed))
+        if (cli_parse_positive(opt, v, "a speed > 0 m/s", &o->speed))
             return -2;
-        if (o->speed <= 0.0) {
-            cli_usage_error("--speed '%s': expected a speed > 0 m/s", v);
-            return -2;
-        }
         o->speed_given = 1;
     } else if (strcmp(opt, "--spacing") == 0) {
         if ((o->spacing = modal_frf_spacing_lookup(v)) < 0) {

@@ -83,12 +83,8 @@ static int plot_option(void *ctx, int argc, char **argv, int *i)
         job->road = v;
         break;
     case 1:
-        if (cli_parse_double("--speed", v, &x) != 0)
+        if (cli_parse_positive("--speed", v, "a speed > 0 (m/s)", &x) != 0)
             return -2;
-        if (x <= 0) {
-            cli_usage_error("--speed '%s': expected a speed > 0 (m/s)", v);
-            return -2;
-        }
         job->speed = v;
         break;
     case 2: job->speeds = v; break;
@@ -102,21 +98,13 @@ static int plot_option(void *ctx, int argc, char **argv, int *i)
         break;
     case 5: job->data = v; break;
     case 6:
-        if (cli_parse_double("--duration", v, &x) != 0)
+        if (cli_parse_positive("--duration", v, "a time > 0 (s)", &x) != 0)
             return -2;
-        if (x <= 0) {
-            cli_usage_error("--duration '%s': expected a time > 0 (s)", v);
-            return -2;
-        }
         job->duration = v;
         break;
     default:
-        if (cli_parse_double("--tmax", v, &x) != 0)
+        if (cli_parse_positive("--tmax", v, "a time > 0 (s)", &x) != 0)
             return -2;
-        if (x <= 0) {
-            cli_usage_error("--tmax '%s': expected a time > 0 (s)", v);
-            return -2;
-        }
         job->tmax = v;
         break;
     }
