@@ -11,7 +11,7 @@ DESTDIR ?=
 BUILD   ?= build
 CC      ?= cc
 
-PKGS    := lapacke openblas fftw3 inih
+PKGS    := lapacke openblas fftw3 inih nlopt
 # jansson is the tool's only (JSON); libmodal does not use it.
 TOOL_PKGS := jansson
 
@@ -47,12 +47,15 @@ LDLIBS  += $(PKG_LIBS) -lpthread -lm
 MODAL_LINK ?= static
 MULTIARCH ?= $(shell $(CC) -print-multiarch)
 OPENBLAS_A ?= /usr/lib/$(MULTIARCH)/openblas-pthread/libopenblas.a
+# Debian ships NLopt only as a shared library: tools/nlopt-static.sh builds
+# the archive from Debian's source package of the installed version.
+NLOPT_A := $(BUILD)/nlopt/libnlopt.a
 # libgfortran/libquadmath last: only used if a future LAPACK needs more of them.
-STATIC_LIBS = -llapacke $(OPENBLAS_A) -lfftw3 -linih -ljansson -lgfortran -lquadmath -lpthread -lm
+STATIC_LIBS = -llapacke $(OPENBLAS_A) -lfftw3 -linih -ljansson $(NLOPT_A) -lgfortran -lquadmath -lpthread -lm
 LINK_OBJ := $(patsubst src/link/%.c,$(BUILD)/obj/link/%.o,$(wildcard src/link/*.c))
 ifeq ($(MODAL_LINK),static)
 TOOL_LINK = -static $(LINK_OBJ) $(BUILD)/libmodal.a $(STATIC_LIBS)
-TOOL_LINK_DEPS = $(LINK_OBJ)
+TOOL_LINK_DEPS = $(LINK_OBJ) $(NLOPT_A)
 else ifeq ($(MODAL_LINK),shared)
 TOOL_LINK = $(BUILD)/libmodal.a $(TOOL_PKG_LIBS) $(LDLIBS)
 TOOL_LINK_DEPS =
@@ -130,6 +133,9 @@ $(BUILD)/link.stamp: FORCE
 
 $(BUILD)/modal: $(CLI_OBJ) $(BUILD)/libmodal.a $(TOOL_LINK_DEPS) $(BUILD)/link.stamp
 	$(CC) $(XCFLAGS) $(LDFLAGS) -o $@ $(CLI_OBJ) $(TOOL_LINK)
+
+$(NLOPT_A): tools/nlopt-static.sh
+	@sh tools/nlopt-static.sh $(@D)
 
 $(BUILD)/obj/link/%.o: src/link/%.c
 	@mkdir -p $(@D)

@@ -20,7 +20,12 @@
  * region, as a command does) and the median is reported.  Then peak RSS
  * (getrusage), and the seat-stiffness sweep (modal_sweep_run, N options of
  * seat.stiffness 8000..30000 N/m; median of 3 runs) on one and on two worker
- * threads, checking that both give identical rows.  Everything is printed as one JSON object.
+ * threads, checking that both give identical rows; the same sweep with a
+ * ride column asked (seat_travel_rms_max, one more modal_ride_evaluate per
+ * option); and the optimization of two keys (modal_optimize_run: seat
+ * stiffness 8000..40000 N/m and damping 100..1500 N s/m, minimize
+ * head_aw_max subject to seat_travel_rms_max <= 0.010 m, every evaluation a
+ * sweep option; median of 5 runs).  Everything is printed as one JSON object.
  */
 #include <complex.h>
 #include <math.h>
@@ -31,10 +36,12 @@
 #include <time.h>
 
 #include "bench_util.h"
+#include "modal/choice.h"
 #include "modal/comfort.h"
 #include "modal/frf.h"
 #include "modal/iso8608.h"
 #include "modal/model.h"
+#include "modal/optimize.h"
 #include "modal/modes.h"
 #include "modal/params.h"
 #include "modal/ride.h"
@@ -80,8 +87,10 @@ typedef struct bench {
     /* medians, seconds */
     double t_model, t_modes, t_frf, t_comfort, t_ride, t_step, t_step_nocsv;
     long rss_kb;
-    double t_sweep1, t_sweep2;
+    double t_sweep1, t_sweep2, t_sweep_ride;
     int sweep_identical;
+    double t_optimize;
+    modal_optimize_result opt;
 } bench;
 
 static int fail(const char *what, const modal_error *err)
@@ -229,12 +238,13 @@ static int keep_row(void *ctx, const modal_sweep_result *row)
 #define SWEEP_REPEAT 3
 
 /* The sweep SWEEP_REPEAT times on `threads` workers: median seconds. */
-static int sweep_timed(bench *b, const modal_sweep_axis *ax, int threads, rows *out,
-                       double *seconds)
+static int sweep_timed(bench *b, const modal_sweep_axis *ax, int threads, unsigned ride,
+                       rows *out, double *seconds)
 {
     modal_sweep_opts o;
     modal_sweep_opts_default(&o);
     o.nthreads = threads;
+    o.ride_figures = ride;
     double t[SWEEP_REPEAT];
     for (int r = 0; r < SWEEP_REPEAT; r++) {
         modal_error err;
@@ -277,15 +287,75 @@ static int part_sweep(bench *b)
     rows r1 = {calloc(ax.n, sizeof *r1.r), 0}, r2 = {calloc(ax.n, sizeof *r2.r), 0};
     int rc = (r1.r && r2.r) ? 0 : 1;
     if (rc == 0)
-        rc = sweep_timed(b, &ax, 1, &r1, &b->t_sweep1);
+        rc = sweep_timed(b, &ax, 1, 0, &r1, &b->t_sweep1);
     if (rc == 0)
-        rc = sweep_timed(b, &ax, 2, &r2, &b->t_sweep2);
+        rc = sweep_timed(b, &ax, 2, 0, &r2, &b->t_sweep2);
     if (rc == 0)
         b->sweep_identical = rows_identical(&r1, &r2);
+    if (rc == 0) /* what a constraint on the seat travel adds */
+        rc = sweep_timed(b, &ax, 2, MODAL_RIDE_TRAVEL, &r2, &b->t_sweep_ride);
     free(r1.r);
     free(r2.r);
     modal_sweep_axis_clear(&ax);
     return rc;
+}
+
+/* ---- the optimization of two keys ------------------------------------------------ */
+
+typedef struct study {
+    modal_params *p;
+    modal_sweep_opts o;
+    modal_sweep_ws *ws;
+    modal_constraint limit;
+    modal_sweep_result r;
+} study;
+
+static int study_eval(void *ctx, const double *x, double *f, double *g, modal_error *err)
+{
+    study *s = ctx;
+    int st = modal_params_set(s->p, "seat.stiffness", x[0], err);
+    if (st == MODAL_OK)
+        st = modal_params_set(s->p, "seat.damping", x[1], err);
+    if (st == MODAL_OK)
+        st = modal_sweep_evaluate(s->p, &s->o, s->ws, &s->r, err);
+    *f = s->r.head_aw_max;
+    g[0] = modal_constraint_margin(&s->limit, s->r.travel_rms_max);
+    return st;
+}
+
+#define OPT_REPEAT 5
+
+/* The issue's seat study, workspace and parameters created inside the
+ * timed region as `modal optimize` does. */
+static int part_optimize(bench *b)
+{
+    static const double lo[] = {8000.0, 100.0}, hi[] = {40000.0, 1500.0};
+    double t[OPT_REPEAT];
+    modal_error err;
+    modal_error_clear(&err);
+    for (int k = 0; k < OPT_REPEAT; k++) {
+        double t0 = now();
+        study s;
+        memset(&s, 0, sizeof s);
+        modal_sweep_opts_default(&s.o);
+        s.o.ride_figures = MODAL_RIDE_TRAVEL;
+        s.p = modal_params_clone(b->params);
+        s.ws = modal_sweep_ws_create(&s.o, &err);
+        int st = s.p && s.ws ? modal_constraint_parse("seat_travel_rms_max<=0.010", &s.limit, &err)
+                             : MODAL_ENOMEM;
+        modal_optimize_problem pr = {2, lo, hi, 1, study_eval, &s};
+        modal_optimize_opts oo;
+        modal_optimize_opts_default(&oo);
+        if (st == MODAL_OK)
+            st = modal_optimize_run(&pr, &oo, &b->opt, &err);
+        modal_sweep_ws_destroy(s.ws);
+        modal_params_destroy(s.p);
+        t[k] = now() - t0;
+        if (st != MODAL_OK || !b->opt.feasible)
+            return fail("optimize", &err);
+    }
+    b->t_optimize = median(t, OPT_REPEAT);
+    return 0;
 }
 
 /* ---- set-up and report ---------------------------------------------------------- */
@@ -398,6 +468,13 @@ static void report(FILE *f, const bench *b)
                    "\"seconds_1_thread\": %.9g, \"seconds_2_threads\": %.9g, "
                    "\"identical\": %s}",
                 b->sweep_n, b->t_sweep1, b->t_sweep2, b->sweep_identical ? "true" : "false");
+    if (b->sweep_n > 0)
+        fprintf(f, ",\n \"sweep_ride\": {\"options\": %d, \"column\": \"seat_travel_rms_max\", "
+                   "\"seconds_2_threads\": %.9g}", b->sweep_n, b->t_sweep_ride);
+    fprintf(f, ",\n \"optimize\": {\"keys\": [\"seat.stiffness\", \"seat.damping\"], "
+               "\"seconds\": %.9g, \"evaluations\": %zu, \"x\": [%.10g, %.10g], "
+               "\"head_aw_max\": %.10g}", b->t_optimize, b->opt.evals, b->opt.x[0], b->opt.x[1],
+            b->opt.f);
     fputs("\n}\n", f);
 }
 
@@ -486,6 +563,8 @@ int main(int argc, char **argv)
         rc = 1;
     if (rc == 0 && b.sweep_n > 0)
         rc = part_sweep(&b);
+    if (rc == 0)
+        rc = part_optimize(&b);
     if (rc == 0) {
         report(stdout, &b);
         FILE *f = b.json ? fopen(b.json, "w") : NULL;

@@ -182,6 +182,19 @@ def main():
             check("sweep rows, 1 thread == 2 threads", 1.0, 0.0)
         targets.append(("sweep of %d options < 2 s on two cores" % sw["options"],
                         "%.3f s" % sw["seconds_2_threads"], sw["seconds_2_threads"] < 2.0))
+    swr = c.get("sweep_ride")
+    if sw and swr:
+        # the default sweep computes no ride figure; a constraint on one costs this
+        print("  the same sweep with a ride column (%s): %.3f s on 2 threads (%.2fx the default)"
+              % (swr["column"], swr["seconds_2_threads"],
+                 swr["seconds_2_threads"] / sw["seconds_2_threads"]))
+    op = c.get("optimize")
+    if op:
+        print("\n  optimization of two keys (%s): %.3f s, %d evaluations, head_aw_max %.6g at %s"
+              % (", ".join(op["keys"]), op["seconds"], op["evaluations"], op["head_aw_max"],
+                 ", ".join("%.6g" % v for v in op["x"])))
+        targets.append(("optimization of two keys < 0.5 s", "%.3f s" % op["seconds"],
+                        op["seconds"] < 0.5))
     cmd_path = os.path.join(d, "cmd.json")
     if os.path.exists(cmd_path):
         cmd = json.load(open(cmd_path))

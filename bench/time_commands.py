@@ -24,6 +24,10 @@ def main():
         ("modal step -o step.csv", [modal, "step", params, "-o", os.path.join(tmp, "step.csv")]),
         ("modal sweep --vary seat.stiffness=8000:30000:1000",
          [modal, "sweep", params, "--vary", "seat.stiffness=8000:30000:1000", "--format", "csv"]),
+        ("modal optimize (2 keys, seat travel <= 10 mm)",
+         [modal, "optimize", params, "--vary", "seat.stiffness=8000:40000", "--vary",
+          "seat.damping=100:1500", "--minimize", "head_aw_max", "--subject-to",
+          "seat_travel_rms_max<=0.010"]),
     ]
     res, status = {}, 0
     for name, argv in cmds:

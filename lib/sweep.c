@@ -12,6 +12,7 @@
 
 #include "modal/iso8608.h"
 #include "modal/model.h"
+#include "suggest_impl.h"
 
 /* ---- axes, shards and the grid ---------------------------------------- */
 
@@ -300,6 +301,9 @@ int modal_sweep_opts_check(const modal_sweep_opts *o, modal_error *err)
     int st = modal_comfort_opts_check(&o->comfort, err);
     if (st != MODAL_OK)
         return st;
+    if (o->ride_figures & ~(unsigned)MODAL_RIDE_ALL)
+        return modal_error_set(err, MODAL_EINPUT, "sweep ride figures 0x%x: expected "
+                               "MODAL_RIDE_* bits", o->ride_figures);
     if (o->with_step && (!(o->sim.dt > 0.0) || !(o->sim.duration > 0.0) ||
                          !isfinite(o->sim.dt) || !isfinite(o->sim.duration) ||
                          !isfinite(o->step_height)))
@@ -312,23 +316,39 @@ typedef struct crit_def {
     const char *name;
     size_t offset;
     const char *unit;
+    unsigned figures; /* MODAL_RIDE_* bits it needs; 0: not a ride column */
 } crit_def;
 
-/* Column order of the CSV and JSON writers; head_acc_peak stays last, they
- * drop it without the step run. */
-#define CRIT(name, field, unit) { name, offsetof(modal_sweep_result, field), unit }
-#define HZ "Hz"
-#define ACC "m/s^2"
+/* Column order of the CSV and JSON writers: today's columns first, the ride
+ * columns (computed only when asked) after head_acc_peak. */
+#define CRIT(name, field, unit) { name, offsetof(modal_sweep_result, field), unit, 0 }
+#define RIDE(name, field, unit, fig) { name, offsetof(modal_sweep_result, field), unit, fig }
+#define RIDE4(pre, post, field, unit, fig) \
+    RIDE(pre "1" post, field[0], unit, fig), RIDE(pre "2" post, field[1], unit, fig), \
+    RIDE(pre "3" post, field[2], unit, fig), RIDE(pre "4" post, field[3], unit, fig)
 static const crit_def criteria[] = {
-    CRIT("f_bounce_hz", f_bounce_hz, HZ), CRIT("f_seat_hz", f_seat_hz, HZ),
-    CRIT("f_head_hz", f_head_hz, HZ),
-    CRIT("seat1_aw", aw_seat[0], ACC), CRIT("seat2_aw", aw_seat[1], ACC),
-    CRIT("seat3_aw", aw_seat[2], ACC), CRIT("seat4_aw", aw_seat[3], ACC),
-    CRIT("head1_aw", aw_head[0], ACC), CRIT("head2_aw", aw_head[1], ACC),
-    CRIT("head3_aw", aw_head[2], ACC), CRIT("head4_aw", aw_head[3], ACC),
-    CRIT("seat_aw_max", seat_aw_max, ACC), CRIT("head_aw_max", head_aw_max, ACC),
-    CRIT("seat_aw_mean", seat_aw_mean, ACC), CRIT("head_aw_mean", head_aw_mean, ACC),
-    CRIT("head_acc_peak", head_acc_peak, ACC),
+    CRIT("f_bounce_hz", f_bounce_hz, "Hz"), CRIT("f_seat_hz", f_seat_hz, "Hz"),
+    CRIT("f_head_hz", f_head_hz, "Hz"),
+    CRIT("seat1_aw", aw_seat[0], "m/s^2"), CRIT("seat2_aw", aw_seat[1], "m/s^2"),
+    CRIT("seat3_aw", aw_seat[2], "m/s^2"), CRIT("seat4_aw", aw_seat[3], "m/s^2"),
+    CRIT("head1_aw", aw_head[0], "m/s^2"), CRIT("head2_aw", aw_head[1], "m/s^2"),
+    CRIT("head3_aw", aw_head[2], "m/s^2"), CRIT("head4_aw", aw_head[3], "m/s^2"),
+    CRIT("seat_aw_max", seat_aw_max, "m/s^2"), CRIT("head_aw_max", head_aw_max, "m/s^2"),
+    CRIT("seat_aw_mean", seat_aw_mean, "m/s^2"), CRIT("head_aw_mean", head_aw_mean, "m/s^2"),
+    CRIT("head_acc_peak", head_acc_peak, "m/s^2"),
+    RIDE4("seat", "_av", av, "m/s^2", MODAL_RIDE_TOTAL),
+    RIDE("av_max", av_max, "m/s^2", MODAL_RIDE_TOTAL),
+    RIDE4("seat", "_pct", seat_pct, "%", MODAL_RIDE_SEAT_PCT),
+    RIDE("seat_pct_max", seat_pct_max, "%", MODAL_RIDE_SEAT_PCT),
+    RIDE4("seat", "_travel_rms", travel_rms, "m", MODAL_RIDE_TRAVEL),
+    RIDE("seat_travel_rms_max", travel_rms_max, "m", MODAL_RIDE_TRAVEL),
+    RIDE4("wheel", "_suspension_rms", suspension_rms, "m", MODAL_RIDE_SUSPENSION),
+    RIDE("suspension_rms_max", suspension_rms_max, "m", MODAL_RIDE_SUSPENSION),
+    RIDE4("wheel", "_tyre_load_ratio", tyre_load_ratio, "1", MODAL_RIDE_TYRE),
+    RIDE("tyre_load_ratio_max", tyre_load_ratio_max, "1", MODAL_RIDE_TYRE),
+    RIDE4("seat", "_sag", sag, "m", MODAL_RIDE_STATIC),
+    RIDE("seat_sag_max", sag_max, "m", MODAL_RIDE_STATIC),
+    RIDE("suspension_sag_max", suspension_sag_max, "m", MODAL_RIDE_STATIC),
 };
 #define NCRITERIA ((int)(sizeof criteria / sizeof criteria[0]))
 
@@ -362,6 +382,35 @@ double modal_sweep_criterion_value(const modal_sweep_result *r, int id)
     double v;
     memcpy(&v, (const char *)r + criteria[id].offset, sizeof v);
     return v;
+}
+
+unsigned modal_sweep_criterion_figures(int id)
+{
+    return (id >= 0 && id < NCRITERIA) ? criteria[id].figures : 0u;
+}
+
+int modal_sweep_criterion_available(const modal_sweep_opts *o, int id)
+{
+    if (id < 0 || id >= NCRITERIA || !o)
+        return 0;
+    if (strcmp(criteria[id].name, "head_acc_peak") == 0)
+        return o->with_step != 0;
+    unsigned need = criteria[id].figures;
+    return (o->ride_figures & need) == need;
+}
+
+const char *modal_sweep_criterion_suggest(const char *name)
+{
+    size_t best = (size_t)-1;
+    const char *near = criteria[0].name;
+    for (int i = 0; name && i < NCRITERIA; i++) {
+        size_t d = modal_edit_distance(name, criteria[i].name);
+        if (d < best) {
+            best = d;
+            near = criteria[i].name;
+        }
+    }
+    return near;
 }
 
 size_t modal_sweep_best(const modal_sweep_result *rows, size_t n, int criterion,

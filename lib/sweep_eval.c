@@ -1,5 +1,7 @@
 /* sweep_eval.c - one sweep option evaluated: model, modes, a_w at every seat
- * and head, optionally the step run (contract in modal/sweep.h). */
+ * and head, optionally the step run and the ride figures (contract in
+ * modal/sweep.h).  modal_sweep_evaluate is the one place that computes an
+ * option: a faster method only has to replace it. */
 #include "modal/sweep.h"
 
 #include <math.h>
@@ -9,6 +11,7 @@
 
 #include "modal/model.h"
 #include "modal/modes.h"
+#include "modal/ride.h"
 #include "modal/road.h"
 
 /* Largest model: wheels, body (3), seats, 7 parts per occupant. */
@@ -18,7 +21,20 @@
 struct modal_sweep_ws {
     modal_comfort_ws *comfort;
     modal_comfort_result cres[MAX_LOCS];
+    modal_ride_ws *ride;       /* only when ride figures are asked */
+    modal_ride_result rres;
 };
+
+/* The ride figures on the sweep's band, grid and road case. */
+static void ride_opts(const modal_sweep_opts *o, modal_ride_opts *r)
+{
+    modal_ride_opts_default(r);
+    r->fmin = o->comfort.fmin;
+    r->fmax = o->comfort.fmax;
+    r->points = o->comfort.points;
+    r->road_case = o->comfort.road_case;
+    r->figures = o->ride_figures;
+}
 
 modal_sweep_ws *modal_sweep_ws_create(const modal_sweep_opts *o, modal_error *err)
 {
@@ -27,7 +43,12 @@ modal_sweep_ws *modal_sweep_ws_create(const modal_sweep_opts *o, modal_error *er
     modal_sweep_ws *ws = calloc(1, sizeof *ws);
     if (ws)
         ws->comfort = modal_comfort_ws_create(MAX_DOFS, MAX_LOCS, &o->comfort);
-    if (!ws || !ws->comfort) {
+    if (ws && o->ride_figures) {
+        modal_ride_opts ro;
+        ride_opts(o, &ro);
+        ws->ride = modal_ride_ws_create(MAX_DOFS, &ro);
+    }
+    if (!ws || !ws->comfort || (o->ride_figures && !ws->ride)) {
         modal_sweep_ws_destroy(ws);
         modal_error_set(err, MODAL_ENOMEM, "out of memory for the sweep workspace");
         return NULL;
@@ -40,6 +61,7 @@ void modal_sweep_ws_destroy(modal_sweep_ws *ws)
     if (!ws)
         return;
     modal_comfort_ws_destroy(ws->comfort);
+    modal_ride_ws_destroy(ws->ride);
     free(ws);
 }
 
@@ -68,6 +90,12 @@ static void clear_result(modal_sweep_result *r)
     r->seat_aw_max = r->head_aw_max = r->seat_aw_mean = r->head_aw_mean = NAN;
     r->head_acc_peak = NAN;
     r->aw_unresolved = 0;
+    for (int a = 0; a < MODAL_NSEATS; a++)
+        r->av[a] = r->seat_pct[a] = r->travel_rms[a] = r->sag[a] = NAN;
+    for (int w = 0; w < MODAL_NWHEELS; w++)
+        r->suspension_rms[w] = r->tyre_load_ratio[w] = NAN;
+    r->av_max = r->seat_pct_max = r->travel_rms_max = r->sag_max = NAN;
+    r->suspension_rms_max = r->tyre_load_ratio_max = r->suspension_sag_max = NAN;
 }
 
 /* Max and mean of the finite entries of v[0..n). */
@@ -130,6 +158,37 @@ static int comfort_figures(const modal_model *m, const modal_modes *md,
     return MODAL_OK;
 }
 
+/* The asked ride figures from one modal_ride_evaluate; maxima over the
+ * occupied seats (the ride result leaves empty seats NaN) and the wheels. */
+static int ride_figures(const modal_model *m, const modal_modes *md, const modal_sweep_opts *o,
+                        double v, modal_sweep_ws *ws, modal_sweep_result *r, modal_error *err)
+{
+    modal_ride_result *rr = &ws->rres;
+    int st = modal_ride_evaluate(m, md, o->gd0, o->waviness, v, rr, ws->ride, err);
+    if (st != MODAL_OK)
+        return st;
+    double ssag[MODAL_NWHEELS], mean;
+    for (int a = 0; a < MODAL_NSEATS; a++) {
+        r->av[a] = rr->seat[a].av_total;
+        r->seat_pct[a] = rr->seat[a].seat_pct;
+        r->travel_rms[a] = rr->seat[a].travel_rms;
+        r->sag[a] = rr->seat[a].sag;
+    }
+    for (int w = 0; w < MODAL_NWHEELS; w++) {
+        r->suspension_rms[w] = rr->wheel[w].suspension_rms;
+        r->tyre_load_ratio[w] = rr->wheel[w].tyre_load_ratio;
+        ssag[w] = rr->wheel[w].suspension_sag;
+    }
+    max_mean(r->av, MODAL_NSEATS, &r->av_max, &mean);
+    max_mean(r->seat_pct, MODAL_NSEATS, &r->seat_pct_max, &mean);
+    max_mean(r->travel_rms, MODAL_NSEATS, &r->travel_rms_max, &mean);
+    max_mean(r->sag, MODAL_NSEATS, &r->sag_max, &mean);
+    max_mean(r->suspension_rms, MODAL_NWHEELS, &r->suspension_rms_max, &mean);
+    max_mean(r->tyre_load_ratio, MODAL_NWHEELS, &r->tyre_load_ratio_max, &mean);
+    max_mean(ssag, MODAL_NWHEELS, &r->suspension_sag_max, &mean);
+    return MODAL_OK;
+}
+
 /* Peak |a| over the heads in the paper's step run. */
 static int step_figures(const modal_model *m, const modal_sweep_opts *o, double v,
                         modal_sweep_result *r, modal_error *err)
@@ -187,6 +246,8 @@ int modal_sweep_evaluate(const modal_params *p, const modal_sweep_opts *o,
     res->f_seat_hz = mode_frequency(md, MODAL_G_SEAT);
     res->f_head_hz = mode_frequency(md, MODAL_G_HEAD);
     st = comfort_figures(m, md, o, v, ws, res, e);
+    if (st == MODAL_OK && o->ride_figures)
+        st = ride_figures(m, md, o, v, ws, res, e);
     if (st == MODAL_OK && o->with_step)
         st = step_figures(m, o, v, res, e);
 cleanup:

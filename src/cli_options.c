@@ -214,7 +214,7 @@ static int set_shard(cli_opts *o, const char *opt, const char *v, modal_error *e
 
 static int set_criterion(cli_opts *o, const char *opt, const char *v, modal_error *err)
 {
-    (void)err;
+    (void)err; /* both --minimize and --maximize: cli_opts_check refuses them, named */
     o->criterion = v;
     o->maximize = strcmp(opt, "--maximize") == 0;
     return MODAL_OK;
@@ -267,6 +267,95 @@ static int set_duration(cli_opts *o, const char *opt, const char *v, modal_error
     return cli_value_positive(opt, v, "s", &o->duration, err);
 }
 
+static int set_subject_to(cli_opts *o, const char *opt, const char *v, modal_error *err)
+{
+    if (o->nconstraints == CLI_MAX_CONSTRAINTS)
+        return modal_error_set(err, MODAL_EINPUT, "%s '%s': at most %d constraints", opt, v,
+                               CLI_MAX_CONSTRAINTS);
+    int st = modal_constraint_parse(v, &o->constraints[o->nconstraints], err);
+    if (st != MODAL_OK) {
+        char prefix[32];
+        snprintf(prefix, sizeof prefix, "%s: ", opt);
+        cli_error_prefix(err, prefix);
+        return st;
+    }
+    o->nconstraints++;
+    return MODAL_OK;
+}
+
+/* One criterion name of a list option: "unknown criterion (did you mean)". */
+static int list_criterion(const char *opt, const char *v, const char *name, int *id,
+                          modal_error *err)
+{
+    *id = modal_sweep_criterion_lookup(name);
+    if (*id < 0)
+        return modal_error_set(err, MODAL_EINPUT, "%s '%s': unknown criterion '%s' (did you "
+                               "mean '%s'?)", opt, v, name, modal_sweep_criterion_suggest(name));
+    return MODAL_OK;
+}
+
+/* The comma-separated fields of v (at most max, each < 64 characters). */
+static int split_list(const char *opt, const char *v, char (*field)[64], size_t max, size_t *n,
+                      modal_error *err)
+{
+    *n = 0;
+    for (const char *p = v;; p++) {
+        size_t len = strcspn(p, ",");
+        if (len == 0 || len >= 64)
+            return modal_error_set(err, MODAL_EINPUT, "%s '%s': expected criterion names "
+                                   "separated by commas", opt, v);
+        if (*n == max)
+            return modal_error_set(err, MODAL_EINPUT, "%s '%s': expected at most %zu criteria",
+                                   opt, v, max);
+        memcpy(field[*n], p, len);
+        field[(*n)++][len] = '\0';
+        p += len;
+        if (*p == '\0')
+            return MODAL_OK;
+    }
+}
+
+static int set_pareto(cli_opts *o, const char *opt, const char *v, modal_error *err)
+{
+    char field[CLI_MAX_PARETO][64];
+    size_t n = 0;
+    int st = split_list(opt, v, field, CLI_MAX_PARETO, &n, err);
+    if (st == MODAL_OK && n < 2)
+        st = modal_error_set(err, MODAL_EINPUT, "%s '%s': expected two or three criteria, "
+                             "e.g. head_aw_max,seat_travel_rms_max (max:CRIT to maximize one)",
+                             opt, v);
+    for (size_t k = 0; st == MODAL_OK && k < n; k++) {
+        int mx = strncmp(field[k], "max:", 4) == 0, mn = strncmp(field[k], "min:", 4) == 0;
+        st = list_criterion(opt, v, field[k] + (mx || mn ? 4 : 0), &o->pareto[k], err);
+        o->pareto_max[k] = mx;
+        for (size_t j = 0; st == MODAL_OK && j < k; j++)
+            if (o->pareto[j] == o->pareto[k])
+                st = modal_error_set(err, MODAL_EINPUT, "%s '%s': %s given twice", opt, v,
+                                     modal_sweep_criterion_name(o->pareto[k]));
+    }
+    o->npareto = st == MODAL_OK ? n : 0;
+    return st;
+}
+
+static int set_columns(cli_opts *o, const char *opt, const char *v, modal_error *err)
+{
+    int nc = modal_sweep_ncriteria();
+    if (strcmp(v, "all") == 0) {
+        o->columns = nc >= 64 ? ~UINT64_C(0) : (UINT64_C(1) << nc) - 1;
+        return MODAL_OK;
+    }
+    char field[64][64];
+    size_t n = 0;
+    int st = split_list(opt, v, field, 64, &n, err);
+    for (size_t k = 0; st == MODAL_OK && k < n; k++) {
+        int id = -1;
+        st = list_criterion(opt, v, field[k], &id, err);
+        if (st == MODAL_OK)
+            o->columns |= UINT64_C(1) << id;
+    }
+    return st;
+}
+
 /* Indexed by enum cli_opt.  --road-gd, --road-w and --road-case come before
  * --road only in matching order, which is by whole name. */
 static const opt_def table[CLI_NOPTS] = {
@@ -294,6 +383,9 @@ static const opt_def table[CLI_NOPTS] = {
     [CLI_OPT_DT] = {"--dt", NULL, 0, set_dt},
     [CLI_OPT_DURATION] = {"--duration", NULL, 0, set_duration},
     [CLI_OPT_FORCE] = {"--force", NULL, 1, set_force},
+    [CLI_OPT_SUBJECT_TO] = {"--subject-to", NULL, 0, set_subject_to},
+    [CLI_OPT_PARETO] = {"--pareto", NULL, 0, set_pareto},
+    [CLI_OPT_COLUMNS] = {"--columns", NULL, 0, set_columns},
 };
 
 void cli_opts_init(cli_opts *o, unsigned takes)
@@ -449,9 +541,10 @@ int cli_opts_criterion(const cli_opts *o, int *crit, modal_error *err)
     const char *name = o->criterion ? o->criterion : "head_aw_max";
     *crit = modal_sweep_criterion_lookup(name);
     if (*crit < 0)
-        return modal_error_set(err, MODAL_EINPUT, "%s '%s': unknown criterion (expected a "
-                               "result column such as head_aw_max, seat_aw_max, head1_aw, "
-                               "f_head_hz)", opt, name);
+        return modal_error_set(err, MODAL_EINPUT, "%s '%s': unknown criterion (did you mean "
+                               "'%s'? expected a result column of modal sweep such as "
+                               "head_aw_max, seat_travel_rms_max, f_head_hz)", opt, name,
+                               modal_sweep_criterion_suggest(name));
     if (strcmp(name, "head_acc_peak") == 0 && !o->with_step)
         return modal_error_set(err, MODAL_EINPUT, "%s head_acc_peak needs --with-step", opt);
     return MODAL_OK;

@@ -23,7 +23,9 @@
  *   --outputs LIST          output names, resolved by the command's model
  *   --shard I/N             part I of N of a sweep
  *   --minimize / --maximize CRIT, --threads N, --with-step,
- *   --step-height H, --step-duration T   (sweep, compare)
+ *   --step-height H, --step-duration T   (sweep, compare, optimize)
+ *   --subject-to 'CRIT<=V', repeatable; --pareto C1,C2[,C3];
+ *   --columns LIST          (sweep, optimize, plot)
  *   --dt DT, --duration T   time step and run length in s (step, run, sweep,
  *                           compare, plot, report)
  *   --force                 go beyond the size limits (step, run, frf; cli.h)
@@ -32,6 +34,8 @@
 #define MODAL_CLI_OPTIONS_H
 
 #include <stddef.h>
+#include <stdint.h>
+#include "modal/choice.h"
 #include "modal/comfort.h"
 #include "modal/status.h"
 #include "modal/sweep.h"
@@ -43,7 +47,8 @@ enum cli_opt {
     CLI_OPT_SPEED, CLI_OPT_SPEEDS, CLI_OPT_OUTPUTS, CLI_OPT_SHARD,
     CLI_OPT_MINIMIZE, CLI_OPT_MAXIMIZE, CLI_OPT_THREADS, CLI_OPT_WITH_STEP,
     CLI_OPT_STEP_HEIGHT, CLI_OPT_STEP_DURATION, CLI_OPT_DT, CLI_OPT_DURATION,
-    CLI_OPT_FORCE, CLI_NOPTS
+    CLI_OPT_FORCE, CLI_OPT_SUBJECT_TO, CLI_OPT_PARETO, CLI_OPT_COLUMNS,
+    CLI_NOPTS
 };
 
 #define CLI_TAKES(opt) (1u << (opt))
@@ -59,6 +64,8 @@ enum cli_opt {
                         CLI_TAKES(CLI_OPT_WITH_STEP) | CLI_TAKES(CLI_OPT_STEP_HEIGHT) | \
                         CLI_TAKES(CLI_OPT_STEP_DURATION) | CLI_TAKES(CLI_OPT_DT))
 
+#define CLI_CHOICE_OPTS (CLI_TAKES(CLI_OPT_SUBJECT_TO) | CLI_TAKES(CLI_OPT_COLUMNS))
+
 enum cli_format { CLI_TEXT = 0, CLI_CSV = 1, CLI_JSON = 2 };
 
 /* The size limits of the tool (README "What the tool guarantees"): a
@@ -70,6 +77,8 @@ enum cli_format { CLI_TEXT = 0, CLI_CSV = 1, CLI_JSON = 2 };
 #define CLI_SPEEDS_MAX 100000
 #define CLI_SAMPLES_MAX 1e8
 #define CLI_OUTPUT_MAX 1e9
+#define CLI_MAX_CONSTRAINTS 16
+#define CLI_MAX_PARETO 3
 
 /* The values of the shared options.  The command sets `takes`, the rules
  * and its defaults (after cli_opts_init) before parsing. */
@@ -107,6 +116,12 @@ typedef struct cli_opts {
     int with_step;
     double step_height, step_duration, dt, duration; /* m, s, s, s */
     int force;               /* --force: beyond the size limits */
+    modal_constraint constraints[CLI_MAX_CONSTRAINTS]; /* --subject-to, in order */
+    size_t nconstraints;
+    int pareto[CLI_MAX_PARETO];       /* --pareto criteria (ids) */
+    int pareto_max[CLI_MAX_PARETO];   /* 1: written max:CRIT */
+    size_t npareto;
+    uint64_t columns;        /* --columns: bit id for criterion id */
 } cli_opts;
 
 /* Defaults: class C road (waviness 2, same profile on both tracks), Wk,
@@ -142,7 +157,7 @@ int cli_opts_check(const cli_opts *o, modal_error *err);
 
 /* The --minimize/--maximize criterion (head_aw_max if neither) as an id of
  * modal_sweep_criterion_lookup; head_acc_peak needs --with-step.  MODAL_OK or
- * MODAL_EINPUT. */
+ * MODAL_EINPUT.  (--minimize with --maximize is refused when parsed.) */
 int cli_opts_criterion(const cli_opts *o, int *crit, modal_error *err);
 
 /* The library's option structures from the parsed options. */

@@ -1,6 +1,7 @@
 /* cli_range.c - ranges, --vary KEY=RANGE and --shard I/N (contract in
  * cli_range.h). */
 #include "cli_range.h"
+#include "cli_options.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -194,35 +195,70 @@ int cli_index_list_parse(const char *spec, size_t max, size_t **idx, size_t *n,
     return MODAL_OK;
 }
 
-int cli_axis_parse(const char *arg, modal_sweep_axis *ax, modal_error *err)
+/* The KEY of "KEY=VALUE" into key (a parameter name); *value after '='. */
+static int vary_key(const char *arg, const char *form, char *key, const char **value,
+                    modal_error *err)
 {
-    memset(ax, 0, sizeof *ax);
     const char *eq = arg ? strchr(arg, '=') : NULL;
-    char key[MODAL_SWEEP_KEY_MAX], prefix[2 * MODAL_SWEEP_KEY_MAX + 120];
+    char prefix[2 * MODAL_SWEEP_KEY_MAX + 120];
     if (!eq || eq == arg)
-        return modal_error_set(err, MODAL_EINPUT,
-                               "--vary '%s': expected KEY=RANGE, e.g. "
-                               "seat.stiffness=8000:30000:23", arg ? arg : "");
-    if ((size_t)(eq - arg) >= sizeof key)
+        return modal_error_set(err, MODAL_EINPUT, "--vary '%s': expected %s", arg ? arg : "",
+                               form);
+    if ((size_t)(eq - arg) >= MODAL_SWEEP_KEY_MAX)
         return modal_error_set(err, MODAL_EINPUT, "--vary '%s': parameter name too long", arg);
-    snprintf(key, sizeof key, "%.*s", (int)(eq - arg), arg);
+    snprintf(key, MODAL_SWEEP_KEY_MAX, "%.*s", (int)(eq - arg), arg);
     char now[MODAL_SWEEP_KEY_MAX];
     if (modal_param_renamed(key, now, sizeof now)) { /* rows under the new name */
         cli_warn("--vary '%.100s': %s is deprecated: it is now %s (the old name still works)",
                  arg, key, now);
-        snprintf(key, sizeof key, "%s", now);
+        snprintf(key, MODAL_SWEEP_KEY_MAX, "%s", now);
     }
     if (modal_param_lookup(key, NULL) < 0) { /* the library names the nearest key */
-        modal_sweep_axis_set(ax, key, NULL, 0, err);
+        modal_sweep_axis ax;
+        modal_sweep_axis_set(&ax, key, NULL, 0, err);
         snprintf(prefix, sizeof prefix, "--vary '%.100s': ", arg);
         cli_error_prefix(err, prefix);
         return MODAL_EINPUT;
     }
+    *value = eq + 1;
+    return MODAL_OK;
+}
+
+int cli_bounds_parse(const char *arg, char *key, double *lo, double *hi, modal_error *err)
+{
+    static const char form[] = "KEY=START:STOP, e.g. seat.stiffness=8000:40000";
+    const char *v = NULL;
+    int st = vary_key(arg, form, key, &v, err);
+    if (st != MODAL_OK)
+        return st;
+    const char *colon = strchr(v, ':');
+    char a[64];
+    if (!colon || strchr(colon + 1, ':') || (size_t)(colon - v) >= sizeof a)
+        return modal_error_set(err, MODAL_EINPUT, "--vary '%s': expected %s (the bounds of "
+                               "the search)", arg, form);
+    snprintf(a, sizeof a, "%.*s", (int)(colon - v), v);
+    if (cli_value_number("--vary START", a, lo, err) != MODAL_OK ||
+        cli_value_number("--vary STOP", colon + 1, hi, err) != MODAL_OK)
+        return MODAL_EINPUT;
+    if (!(*lo < *hi))
+        return modal_error_set(err, MODAL_EINPUT, "--vary '%s': bounds %s: expected START < "
+                               "STOP", arg, *lo > *hi ? "reversed" : "equal");
+    return MODAL_OK;
+}
+
+int cli_axis_parse(const char *arg, modal_sweep_axis *ax, modal_error *err)
+{
+    memset(ax, 0, sizeof *ax);
+    char key[MODAL_SWEEP_KEY_MAX], prefix[2 * MODAL_SWEEP_KEY_MAX + 120];
+    const char *range = NULL;
+    int kst = vary_key(arg, "KEY=RANGE, e.g. seat.stiffness=8000:30000:23", key, &range, err);
+    if (kst != MODAL_OK)
+        return kst;
     double *values = NULL;
     size_t n = 0;
-    if (cli_range_parse(eq + 1, "start:stop:count", MODAL_SWEEP_MAXVALUES, &values, &n, err) !=
+    if (cli_range_parse(range, "start:stop:count", MODAL_SWEEP_MAXVALUES, &values, &n, err) !=
         MODAL_OK) {
-        snprintf(prefix, sizeof prefix, "--vary %s: range '%.60s': ", key, eq + 1);
+        snprintf(prefix, sizeof prefix, "--vary %s: range '%.60s': ", key, range);
         cli_error_prefix(err, prefix);
         return err ? err->status : MODAL_EINPUT;
     }

@@ -39,6 +39,11 @@ int cli_index_list_parse(const char *spec, size_t max, size_t **idx, size_t *n,
  * "--vary KEY: range 'SPEC': ...".  Free with modal_sweep_axis_clear. */
 int cli_axis_parse(const char *arg, modal_sweep_axis *ax, modal_error *err);
 
+/* "KEY=START:STOP" of `modal optimize --vary`: the parameter name into key
+ * (MODAL_SWEEP_KEY_MAX bytes) and the bounds, START < STOP ("bounds
+ * reversed" otherwise). */
+int cli_bounds_parse(const char *arg, char *key, double *lo, double *hi, modal_error *err);
+
 /* "I/N" of --shard (1 <= I <= N <= MODAL_SWEEP_MAXVALUES). */
 int cli_shard_parse(const char *spec, size_t *index, size_t *count, modal_error *err);
 

@@ -137,7 +137,10 @@ static int load_designs(compare_cli *s)
         st = cli_opts_criterion(&s->c.opts, &s->crit, &err);
     if (st != MODAL_OK)
         return cli_fail(&err, st);
-    s->ncols = modal_sweep_ncriteria() - (s->o.with_step ? 0 : 1);
+    /* today's columns: the leading ones the options compute (no ride figures) */
+    for (s->ncols = 0; s->ncols < modal_sweep_ncriteria() &&
+                       modal_sweep_criterion_available(&s->o, s->ncols);)
+        s->ncols++;
     return 0;
 }
 
@@ -242,7 +245,7 @@ static void csv_field(FILE *f, const char *s)
 
 static void write_csv(FILE *f, const compare_cli *s, size_t best)
 {
-    sweep_csv_units(f, NULL, 0, s->ncols); /* a fixed set of short names */
+    sweep_csv_units(f, NULL, 0, NULL, (size_t)s->ncols); /* a fixed set of short names */
     fputs("design", f);
     for (int c = 0; c < s->ncols; c++)
         fprintf(f, ",%s", modal_sweep_criterion_name(c));
@@ -264,7 +267,7 @@ static int write_json(FILE *f, const compare_cli *s, size_t best)
     char road[96];
     modal_sweep_road_describe(&s->o, road, sizeof road);
     json_t *doc = cli_json_doc("compare"), *list = json_array();
-    int bad = !doc || !list || sweep_json_units(doc, s->ncols);
+    int bad = !doc || !list || sweep_json_units(doc, NULL, (size_t)s->ncols);
     bad |= cli_json_set_str(doc, "road", road);
     bad |= cli_json_set_num(doc, "gd0_m3", s->o.gd0, NULL);
     bad |= cli_json_set_num(doc, "waviness", s->o.waviness, NULL);
@@ -273,7 +276,7 @@ static int write_json(FILE *f, const compare_cli *s, size_t best)
     for (size_t d = 0; !bad && d < s->nfiles; d++) {
         json_t *j = json_object();
         bad |= cli_json_set_str(j, "design", s->files[d]);
-        bad |= sweep_json_criteria(j, &s->res[d], s->ncols);
+        bad |= sweep_json_criteria(j, &s->res[d], NULL, (size_t)s->ncols);
         bad |= json_array_append_new(list, j);
     }
     bad |= cli_json_set_new(doc, "designs", list);

@@ -13,6 +13,7 @@
 #include "cmds.h"
 #include "modal/iso2631.h"
 #include "modal/sweep.h"
+#include "sweep_choice.h"
 #include "sweep_json.h"
 #include "sweep_shard.h"
 
@@ -22,14 +23,17 @@ const char cmd_sweep_usage[] =
     "                   [--road-case same|independent] [--weighting W] [--fmin F]\n"
     "                   [--fmax F] [--points N] [--with-step [--step-height H]\n"
     "                   [--step-duration T] [--dt H]] [--minimize CRIT | --maximize CRIT]\n"
+    "                   [--subject-to 'CRIT<=V']... [--pareto C1,C2[,C3]] [--columns LIST]\n"
     "                   [--threads N] [--shard I/N] [--format text|csv|json] [-o FILE]\n"
     "                   [--set K=V]...\n"
     "       modal sweep --merge FILE... [-o OUT] [--minimize CRIT | --maximize CRIT]\n"
     "\n"
     "Evaluate every option of a parameter sweep: the lowest body-bounce, seat and head\n"
     "mode (undamped frequency), the ISO 2631-1 a_w at every seat and head on the road\n"
-    "(as `modal comfort`), and with --with-step the peak head acceleration of the\n"
-    "paper's step run.  Rows are written in option order as they finish.\n"
+    "(as `modal comfort`), with --with-step the peak head acceleration of the\n"
+    "paper's step run, and the ride figures (as `modal ride`) that a criterion, a\n"
+    "constraint, a Pareto axis or --columns names.  Rows are written in option order\n"
+    "as they finish.\n"
     "\n"
     "  --vary KEY=RANGE   any parameter (seat.stiffness, seat.2.damping, ...);\n"
     "                     RANGE is START:STOP:COUNT (linear, ends included),\n"
@@ -43,22 +47,40 @@ const char cmd_sweep_usage[] =
     "  --minimize CRIT    mark the best option (default: --minimize head_aw_max);\n"
     "                     CRIT is any result column: f_bounce_hz, f_seat_hz, f_head_hz,\n"
     "                     seatN_aw, headN_aw, seat_aw_max, head_aw_max, seat_aw_mean,\n"
-    "                     head_aw_mean, head_acc_peak (needs --with-step)\n"
+    "                     head_aw_mean, head_acc_peak (needs --with-step), and the ride\n"
+    "                     columns seatN_av, av_max (total value, m/s^2), seatN_pct,\n"
+    "                     seat_pct_max (SEAT %), seatN_travel_rms, seat_travel_rms_max\n"
+    "                     (m), wheelN_suspension_rms, suspension_rms_max (m),\n"
+    "                     wheelN_tyre_load_ratio, tyre_load_ratio_max, seatN_sag,\n"
+    "                     seat_sag_max, suspension_sag_max (static sag, m)\n"
+    "  --maximize CRIT    the best is the highest (not with --minimize)\n"
+    "  --subject-to 'CRIT<=V' | 'CRIT>=V'   a constraint, in the column's unit\n"
+    "                     (repeatable): a feasible column (1/0); the best is the best\n"
+    "                     feasible option; none feasible is said, with the closest\n"
+    "                     option and the constraint it misses most\n"
+    "  --pareto C1,C2[,C3]  a pareto column (1/0): the feasible options no other\n"
+    "                     feasible option beats in every criterion (all minimized;\n"
+    "                     max:CRIT to maximize one); duplicates are all on the front\n"
+    "                     or all off it; the rows are written when every row is in\n"
+    "  --columns LIST     more result columns (names, comma-separated, or all)\n"
     "  --threads N        worker threads (default: every core)\n"
     "  --shard I/N        evaluate only the I-th of N equal parts (1 <= I <= N); with\n"
     "                     --format csv the file starts and ends with a comment line\n"
-    "                     that identifies the shard\n"
+    "                     that identifies the shard (a shard leaves pareto empty)\n"
     "  --merge FILE...    put shard CSVs together into the full sweep's CSV (see\n"
     "                     modal sweep --merge --help)\n"
     "\n"
     "CSV: the varied keys, then f_bounce_hz,f_seat_hz,f_head_hz,seat1_aw,...,seat4_aw,\n"
     "head1_aw,...,head4_aw,seat_aw_max,head_aw_max,seat_aw_mean,head_aw_mean\n"
-    "(,head_acc_peak with --with-step); frequencies in Hz, a_w in m/s^2, empty where\n"
-    "there is nothing (an empty seat).  The best option goes to stderr for CSV, into\n"
-    "the output for text and JSON.  A progress bar (percent, rate, time left) is\n"
-    "shown on stderr when it is a terminal.  Ctrl-C (SIGINT), SIGTERM or SIGHUP stops\n"
-    "after the running options and leaves a valid output of the finished rows (exit\n"
-    "status 130 for SIGINT, 143 for SIGTERM, 129 for SIGHUP).\n";
+    "(,head_acc_peak with --with-step), the ride columns asked (in the order above),\n"
+    "feasible and pareto; frequencies in Hz, a_w in m/s^2, empty where there is\n"
+    "nothing (an empty seat).  Constraints and Pareto marks compare the values as\n"
+    "written (10 digits).  The best option goes to stderr for CSV, into the output\n"
+    "for text and JSON; a best on the edge of the swept range is flagged (the\n"
+    "optimum may lie outside).  A progress bar (percent, rate, time left) is shown\n"
+    "on stderr when it is a terminal.  Ctrl-C (SIGINT), SIGTERM or SIGHUP stops after\n"
+    "the running options and leaves a valid output of the finished rows (exit status\n"
+    "130 for SIGINT, 143 for SIGTERM, 129 for SIGHUP).\n";
 
 typedef struct sweep_cli {
     modal_sweep_axis axes[MODAL_SWEEP_MAXAXES];
@@ -96,7 +118,8 @@ static int sweep_option(void *ctx, int argc, char **argv, int *i)
 
 static void sweep_options(cli_opts *o)
 {
-    cli_opts_init(o, CLI_SWEEP_OPTS | CLI_TAKES(CLI_OPT_SHARD));
+    cli_opts_init(o, CLI_SWEEP_OPTS | CLI_TAKES(CLI_OPT_SHARD) | CLI_CHOICE_OPTS |
+                         CLI_TAKES(CLI_OPT_PARETO));
     o->weighting_none = 1;
 }
 
@@ -106,47 +129,40 @@ typedef struct writer {
     FILE *f;
     int format;
     const sweep_cli *s;
-    int ncols;                /* result columns written (criteria 0..ncols-1) */
+    sweep_choice ch;          /* criterion, constraints, Pareto axes, columns */
     size_t done, total;
     int progress;
-    int crit;
-    int maximize;
     modal_sweep_result best;
     int have_best;
-    size_t rows;
+    sweep_tally tally;
+    size_t rows;              /* rows written (JSON separators) */
+    sweep_shard shard;        /* with --shard: what the CSV's comment lines say */
+    sweep_front front;        /* with --pareto: the axes of every row */
+    FILE *spool;              /* with --pareto (no shard): the rows until the marks are known */
+    int spool_failed;
+    size_t first;             /* the first option of this run */
     int write_failed;         /* errno of a row that could not be written: the sweep stops */
     size_t unresolved;        /* rows whose a_w are left empty (aw_unresolved) */
     size_t first_unresolved;  /* the first of them (option index) */
-    sweep_shard shard;        /* with --shard: what the CSV's comment lines say */
     int failed;               /* out of memory for a JSON row */
 } writer;
 
-static void put_num(FILE *f, double v, const char *fmt)
-{
-    if (isnan(v))
-        return;
-    fprintf(f, fmt, v);
-}
-
 static void csv_header(writer *w)
 {
+    const char *keys[MODAL_SWEEP_MAXAXES];
     for (size_t a = 0; a < w->s->naxes; a++)
-        fprintf(w->f, "%s,", w->s->axes[a].key);
-    for (int c = 0; c < w->ncols; c++)
-        fprintf(w->f, "%s%s", modal_sweep_criterion_name(c), c + 1 < w->ncols ? "," : "\n");
+        keys[a] = w->s->axes[a].key;
+    sweep_csv_header(w->f, &w->ch, keys, w->s->naxes);
 }
 
-static void csv_row(writer *w, const modal_sweep_result *r)
+/* mark: the Pareto mark, -1 where it is not known (a shard: the merge marks). */
+static void csv_row(writer *w, const modal_sweep_result *r, int feasible, int mark)
 {
-    for (size_t a = 0; a < w->s->naxes; a++)
-        fprintf(w->f, "%.10g,", r->value[a]);
-    for (int c = 0; c < w->ncols; c++) {
-        put_num(w->f, modal_sweep_criterion_value(r, c), "%.10g");
-        fputs(c + 1 < w->ncols ? "," : "\n", w->f);
-    }
+    sweep_csv_row(w->f, &w->ch, r->value, w->s->naxes, r, feasible, mark);
 }
 
-/* The text table shows the summary columns; CSV and JSON have every one. */
+/* The text table shows the summary columns and the asked ride columns; CSV
+ * and JSON have every one. */
 static const char *const text_cols[] = {"f_bounce_hz", "f_seat_hz", "f_head_hz", "seat_aw_max",
                                         "head_aw_max", "head_acc_peak"};
 
@@ -161,7 +177,13 @@ static int key_width(const char *key)
     return n > 12 ? (int)n : 12;
 }
 
-static void text_row(writer *w, const modal_sweep_result *r)
+static int col_width(int id)
+{
+    size_t n = strlen(modal_sweep_criterion_name(id)) + 2;
+    return n > 13 ? (int)n : 13;
+}
+
+static void text_row(writer *w, const modal_sweep_result *r, int feasible, int mark)
 {
     for (size_t a = 0; a < w->s->naxes; a++)
         fprintf(w->f, "%*.6g  ", key_width(w->s->axes[a].key), r->value[a]);
@@ -172,76 +194,145 @@ static void text_row(writer *w, const modal_sweep_result *r)
         else
             fprintf(w->f, "%13.4f", v);
     }
+    for (size_t c = 0; c < w->ch.ncols; c++) {
+        int id = w->ch.cols[c];
+        double v = modal_sweep_criterion_value(r, id);
+        if (!modal_sweep_criterion_figures(id))
+            continue;
+        if (isnan(v))
+            fprintf(w->f, "%*s", col_width(id), "-");
+        else
+            fprintf(w->f, "%*.4g", col_width(id), v);
+    }
+    if (w->ch.ncons)
+        fprintf(w->f, "%10s", feasible ? "yes" : "no");
+    if (w->ch.npareto)
+        fprintf(w->f, "%8s", mark < 0 ? "-" : mark ? "yes" : "no");
     fputc('\n', w->f);
 }
 
-/* One row (or the best option) as an object. */
-static json_t *json_values(const writer *w, const modal_sweep_result *r)
+/* One row (or the best option) as an object; mark -1: no Pareto mark yet
+ * (a shard: null). */
+static json_t *json_values(const writer *w, const modal_sweep_result *r, int feasible, int mark)
 {
     json_t *j = json_object();
     int bad = !j;
     bad |= cli_json_set_int(j, "option", (long long)r->index + 1);
     for (size_t a = 0; a < w->s->naxes; a++)
         bad |= cli_json_set_num(j, w->s->axes[a].key, r->value[a], NULL);
-    bad |= sweep_json_criteria(j, r, w->ncols);
+    bad |= sweep_json_criteria(j, r, w->ch.cols, w->ch.ncols);
+    if (w->ch.ncons)
+        bad |= cli_json_set_bool(j, "feasible", feasible);
+    if (w->ch.npareto)
+        bad |= cli_json_set_new(j, "pareto", mark < 0 ? json_null() : json_boolean(mark));
     return cli_json_done(j, bad);
 }
 
-static int json_row(writer *w, const modal_sweep_result *r)
+/* Write one row; a row the file cannot take stops the sweep (write_failed). */
+static void emit_row(writer *w, const modal_sweep_result *r, int feasible, int mark)
 {
-    json_t *j = json_values(w, r);
-    int bad = !j || cli_json_stream_item(w->f, j, w->rows) != 0;
-    json_decref(j);
-    return bad;
+    if (w->format == CLI_CSV) {
+        csv_row(w, r, feasible, mark);
+    } else if (w->format == CLI_JSON) {
+        json_t *j = json_values(w, r, feasible, mark);
+        w->failed |= !j || cli_json_stream_item(w->f, j, w->rows) != 0;
+        json_decref(j);
+    } else {
+        text_row(w, r, feasible, mark);
+    }
+    if ((fflush(w->f) != 0 || ferror(w->f)) && !w->write_failed)
+        w->write_failed = errno ? errno : EIO;
+    w->rows++;
 }
 
 static void track_best(writer *w, const modal_sweep_result *r)
 {
-    double v = modal_sweep_criterion_value(r, w->crit);
-    double bv = modal_sweep_criterion_value(&w->best, w->crit);
-    if (!isnan(v) && (!w->have_best || (w->maximize ? v > bv : v < bv))) {
+    double v = modal_sweep_criterion_value(r, w->ch.crit);
+    double bv = modal_sweep_criterion_value(&w->best, w->ch.crit);
+    if (!isnan(v) && (!w->have_best || (w->ch.maximize ? v > bv : v < bv))) {
         w->best = *r;
         w->have_best = 1;
     }
 }
 
+/* "key=value" of each varied key of r, as the CSV writes them. */
+static void key_texts(const writer *w, const modal_sweep_result *r,
+                      char (*keys)[SWEEP_KEYTEXT])
+{
+    for (size_t a = 0; a < w->s->naxes; a++)
+        snprintf(keys[a], SWEEP_KEYTEXT, "%s=%.10g", w->s->axes[a].key, r->value[a]);
+}
+
+/* The row's marks: feasible (and the tally), the best among the feasible,
+ * the Pareto axes kept for the end. */
+static int mark_row(writer *w, const modal_sweep_result *r)
+{
+    double cv[CLI_MAX_CONSTRAINTS];
+    char keys[MODAL_SWEEP_MAXAXES][SWEEP_KEYTEXT];
+    sweep_constraint_values(&w->ch, r, cv);
+    key_texts(w, r, keys);
+    int feasible = sweep_tally_row(&w->tally, &w->ch, r->index, cv,
+                                   (const char (*)[SWEEP_KEYTEXT])keys, w->s->naxes);
+    if (feasible)
+        track_best(w, r);
+    if (w->ch.npareto) {
+        double pv[CLI_MAX_PARETO];
+        for (size_t k = 0; k < w->ch.npareto; k++)
+            pv[k] = modal_sweep_criterion_value(r, w->ch.pareto[k]);
+        if (sweep_front_add(&w->front, &w->ch, pv, feasible) != MODAL_OK)
+            w->spool_failed = 1;
+    }
+    return feasible;
+}
+
 static int on_row(void *ctx, const modal_sweep_result *r)
 {
     writer *w = ctx;
-    if (w->format == CLI_CSV) {
-        csv_row(w, r);
-    } else if (w->format == CLI_JSON) {
-        w->failed |= json_row(w, r);
+    int feasible = mark_row(w, r);
+    if (w->spool) {
+        if (fwrite(r, sizeof *r, 1, w->spool) != 1)
+            w->spool_failed = 1;
     } else {
-        text_row(w, r);
+        emit_row(w, r, feasible, -1);
     }
-    if (fflush(w->f) != 0 || ferror(w->f)) {
-        w->write_failed = errno ? errno : EIO; /* stop: no more work for a file that cannot hold it */
-        return 1;
-    }
-    w->rows++;
     if (r->aw_unresolved && w->unresolved++ == 0)
         w->first_unresolved = r->index;
-    track_best(w, r);
     if (w->progress)
         cli_progress("sweep", ++w->done, w->total);
-    return cli_signal_caught() != 0;
+    return cli_signal_caught() != 0 || w->spool_failed || w->write_failed;
+}
+
+/* With --pareto: the marks over every row, then the rows in order. */
+static int flush_spool(writer *w)
+{
+    if (!w->spool)
+        return 0;
+    modal_error err;
+    modal_error_clear(&err);
+    int st = w->spool_failed ? MODAL_EIO : sweep_front_mark(&w->front, &w->ch, &err);
+    if (st == MODAL_OK && fflush(w->spool) == 0 && fseek(w->spool, 0, SEEK_SET) == 0) {
+        modal_sweep_result r;
+        for (size_t i = 0; i < w->front.n; i++) {
+            if (fread(&r, sizeof r, 1, w->spool) != 1) {
+                st = MODAL_EIO;
+                break;
+            }
+            emit_row(w, &r, w->front.cand[i], w->front.mark[i]);
+        }
+    } else if (st == MODAL_OK) {
+        st = MODAL_EIO;
+    }
+    if (st == MODAL_EIO)
+        modal_error_set(&err, MODAL_EIO, "cannot keep the rows in a temporary file until their "
+                        "Pareto marks are known (TMPDIR full?)");
+    return st == MODAL_OK ? 0 : cli_fail(&err, st);
 }
 
 /* ---- header and footer -------------------------------------------------------- */
 
 static void describe_run(const sweep_cli *s, char *buf, size_t cap)
 {
-    char road[96], speed[48];
-    modal_sweep_road_describe(&s->o, road, sizeof road);
-    if (s->o.speed > 0.0)
-        snprintf(speed, sizeof speed, "%g m/s", s->o.speed);
-    else
-        snprintf(speed, sizeof speed, "each option's vehicle.speed");
-    const modal_weighting_def *wd = modal_weighting_get(s->o.comfort.weighting);
-    snprintf(buf, cap, "road: %s, %s; speed: %s; ISO 2631-1 %s, %g-%g Hz", road,
-             s->o.comfort.road_case == 0 ? "same profile on both tracks" : "independent tracks",
-             speed, wd ? wd->name : "unweighted", s->o.comfort.fmin, s->o.comfort.fmax);
+    sweep_describe_run(&s->o, "each option's vehicle.speed", buf, cap);
 }
 
 static void text_header(writer *w, const char *src, size_t first)
@@ -252,12 +343,35 @@ static void text_header(writer *w, const char *src, size_t first)
     if (w->s->shard)
         fprintf(w->f, " (shard %s: options %zu-%zu)", w->s->shard, first + 1, first + w->total);
     fprintf(w->f, "\n%s\nmodes: lowest undamped frequency (Hz); a_w: m/s^2 (max over "
-                  "seats/heads)%s\n\n",
+                  "seats/heads)%s\n",
             run, w->s->o.with_step ? "; head_acc_peak: m/s^2 in the step run" : "");
+    if (w->ch.ride_figures)
+        fputs("ride figures (modal ride, ISO 2631-1 Wk/We): av m/s^2, pct %, travel and sag "
+              "m, tyre_load_ratio 1\n", w->f);
+    if (w->ch.ncons) {
+        char cons[1024];
+        sweep_constraints_text(&w->ch, cons, sizeof cons);
+        fprintf(w->f, "subject to %s (values as written, 10 digits)\n", cons);
+    }
+    if (w->ch.npareto) {
+        char axes[256];
+        sweep_pareto_text(&w->ch, axes, sizeof axes);
+        fprintf(w->f, "pareto: the %soptions no other %soption beats in every one of %s\n",
+                w->ch.ncons ? "feasible " : "", w->ch.ncons ? "feasible " : "", axes);
+    }
+    fputc('\n', w->f);
     for (size_t a = 0; a < w->s->naxes; a++)
         fprintf(w->f, "%*s  ", key_width(w->s->axes[a].key), w->s->axes[a].key);
     for (int c = 0; c < text_ncols(w); c++)
         fprintf(w->f, "%13s", text_cols[c]);
+    for (size_t c = 0; c < w->ch.ncols; c++)
+        if (modal_sweep_criterion_figures(w->ch.cols[c]))
+            fprintf(w->f, "%*s", col_width(w->ch.cols[c]),
+                    modal_sweep_criterion_name(w->ch.cols[c]));
+    if (w->ch.ncons)
+        fprintf(w->f, "%10s", "feasible");
+    if (w->ch.npareto)
+        fprintf(w->f, "%8s", "pareto");
     fputc('\n', w->f);
     char unit[64];
     for (size_t a = 0; a < w->s->naxes; a++) { /* the units under the names */
@@ -269,13 +383,18 @@ static void text_header(writer *w, const char *src, size_t first)
                  modal_sweep_criterion_unit(modal_sweep_criterion_lookup(text_cols[c])));
         fprintf(w->f, "%13s", unit);
     }
+    for (size_t c = 0; c < w->ch.ncols; c++)
+        if (modal_sweep_criterion_figures(w->ch.cols[c])) {
+            snprintf(unit, sizeof unit, "(%s)", modal_sweep_criterion_unit(w->ch.cols[c]));
+            fprintf(w->f, "%*s", col_width(w->ch.cols[c]), unit);
+        }
     fputc('\n', w->f);
 }
 
-/* The varied keys' units from the parameter schema; the criteria's. */
+/* The varied keys' units from the parameter schema; the columns'. */
 static int json_units(json_t *doc, const writer *w)
 {
-    int bad = sweep_json_units(doc, w->ncols);
+    int bad = sweep_json_units(doc, w->ch.cols, w->ch.ncols);
     for (size_t a = 0; a < w->s->naxes; a++)
         bad |= cli_json_unit(doc, w->s->axes[a].key, sweep_key_unit(w->s->axes[a].key));
     return bad;
@@ -303,48 +422,111 @@ static int json_header(writer *w, const char *src, size_t first)
     return bad;
 }
 
-static int json_footer(writer *w, int stopped)
+/* The best for the messages: its keys' values and where they lie in the
+ * swept range. */
+static void best_of(const writer *w, sweep_best *b)
+{
+    memset(b, 0, sizeof *b);
+    b->have = w->have_best;
+    b->option = w->best.index;
+    b->value = modal_sweep_criterion_value(&w->best, w->ch.crit);
+    b->nkeys = w->s->naxes;
+    for (size_t a = 0; a < w->s->naxes; a++) {
+        const modal_sweep_axis *ax = &w->s->axes[a];
+        double lo = ax->values[0], hi = ax->values[0];
+        for (size_t k = 1; k < ax->n; k++) {
+            lo = fmin(lo, ax->values[k]);
+            hi = fmax(hi, ax->values[k]);
+        }
+        b->key[a] = ax->key;
+        snprintf(b->keytext[a], SWEEP_KEYTEXT, "%.10g", w->best.value[a]);
+        b->edge[a] = sweep_edge(w->best.value[a], lo, hi);
+    }
+}
+
+/* The choice in the JSON tail: constraints, the feasible count, the Pareto
+ * axes, a best on the edge of the range, the closest option when none is
+ * feasible. */
+static int json_choice(json_t *tail, const writer *w, const sweep_best *b)
+{
+    int bad = 0;
+    if (w->ch.ncons) {
+        json_t *cons = json_array();
+        bad |= !cons;
+        for (size_t k = 0; cons && k < w->ch.ncons; k++) {
+            char c[MODAL_CONSTRAINT_TEXT_MAX];
+            bad |= json_array_append_new(
+                cons, cli_json_string(modal_constraint_format(&w->ch.cons[k], c, sizeof c)));
+        }
+        bad |= cli_json_set_new(tail, "constraints", cons);
+        bad |= cli_json_set_int(tail, "feasible_options", (long long)w->tally.feasible);
+    }
+    if (w->ch.npareto) {
+        char axes[256];
+        sweep_pareto_text(&w->ch, axes, sizeof axes);
+        bad |= cli_json_set_str(tail, "pareto", axes);
+    }
+    json_t *edge = json_object();
+    bad |= !edge;
+    for (size_t a = 0; edge && b->have && a < b->nkeys; a++)
+        if (b->edge[a])
+            bad |= cli_json_set_str(edge, b->key[a], sweep_edge_name(b->edge[a]));
+    bad |= cli_json_set_new(tail, "best_edge", edge);
+    if (w->ch.ncons && w->tally.have_closest && !w->tally.feasible) {
+        char c[MODAL_CONSTRAINT_TEXT_MAX];
+        json_t *cl = json_object();
+        bad |= !cl;
+        bad |= cli_json_set_int(cl, "option", (long long)w->tally.closest + 1);
+        bad |= cli_json_set_str(cl, "misses", modal_constraint_format(
+                                                  &w->ch.cons[w->tally.closest_cons], c, sizeof c));
+        bad |= cli_json_set_num(cl, "value", w->tally.closest_value, NULL);
+        bad |= cli_json_set_num(cl, "relative_violation", w->tally.closest_violation, NULL);
+        bad |= cli_json_set_new(tail, "closest", cli_json_done(cl, 0));
+    }
+    return bad;
+}
+
+static int json_footer(writer *w, const sweep_best *b, int stopped)
 {
     json_t *tail = json_object();
     int bad = !tail;
-    bad |= cli_json_set_str(tail, "criterion", modal_sweep_criterion_name(w->crit));
-    bad |= cli_json_set_str(tail, "goal", w->maximize ? "maximize" : "minimize");
-    bad |= cli_json_set_new(tail, "best", w->have_best ? json_values(w, &w->best) : json_null());
+    int mark = w->front.mark && w->have_best ? w->front.mark[w->best.index - w->first] : -1;
+    bad |= cli_json_set_str(tail, "criterion", modal_sweep_criterion_name(w->ch.crit));
+    bad |= cli_json_set_str(tail, "goal", w->ch.maximize ? "maximize" : "minimize");
+    bad |= cli_json_set_new(tail, "best",
+                            w->have_best ? json_values(w, &w->best, 1, mark) : json_null());
+    bad |= json_choice(tail, w, b);
     bad |= cli_json_set_bool(tail, "complete", !stopped);
     bad = bad || cli_json_stream_end(w->f, tail, w->rows) != 0;
     json_decref(tail);
     return bad;
 }
 
-static void best_text(writer *w, FILE *f, const char *prefix)
-{
-    const char *cname = modal_sweep_criterion_name(w->crit);
-    if (!w->have_best) {
-        fprintf(f, "%sbest: no option has a value of %s\n", prefix, cname);
-        return;
-    }
-    fprintf(f, "%sbest (%s %s): option %zu:", prefix, w->maximize ? "highest" : "lowest", cname,
-            w->best.index + 1);
-    for (size_t a = 0; a < w->s->naxes; a++)
-        fprintf(f, " %s=%.10g", w->s->axes[a].key, w->best.value[a]);
-    fprintf(f, ", %s = %.6g\n", cname, modal_sweep_criterion_value(&w->best, w->crit));
-}
-
 static void footer(writer *w, int stopped)
 {
+    sweep_best b;
+    best_of(w, &b);
     if (w->format == CLI_JSON) {
-        w->failed |= json_footer(w, stopped);
+        w->failed |= json_footer(w, &b, stopped);
     } else if (w->format == CLI_TEXT) {
         fputc('\n', w->f);
-        best_text(w, w->f, stopped ? "(interrupted) " : "");
+        sweep_choice_report(w->f, stopped ? "(interrupted) " : "", &w->ch, &b, &w->tally);
     } else {
         if (w->s->shard) {
             sweep_shard_end end = {w->rows, stopped, w->have_best, w->best.index,
-                                   modal_sweep_criterion_value(&w->best, w->crit)};
+                                   modal_sweep_criterion_value(&w->best, w->ch.crit)};
             sweep_shard_write_end(w->f, &w->shard, &end);
         }
     }
     fflush(w->f);
+}
+
+/* The best line of a CSV run goes to stderr, once the rows are safe. */
+static void best_stderr(const writer *w)
+{
+    sweep_best b;
+    best_of(w, &b);
+    sweep_choice_report(stderr, "modal: ", &w->ch, &b, &w->tally);
 }
 
 /* ---- the command --------------------------------------------------------------- */
@@ -358,19 +540,19 @@ static int check_setup(sweep_cli *s, const cli_common *c, writer *w, size_t *fir
         return cli_usage_error("sweep: give at least one --vary KEY=RANGE, "
                                "e.g. --vary seat.stiffness=8000:30000:23");
     cli_opts_sweep(&c->opts, &s->o);
-    int st = modal_sweep_opts_check(&s->o, &err);
+    int st = sweep_choice_init(&w->ch, &c->opts, &err);
+    s->o.ride_figures = w->ch.ride_figures;
     if (st == MODAL_OK)
-        st = cli_opts_criterion(&c->opts, &w->crit, &err);
+        st = modal_sweep_opts_check(&s->o, &err);
     if (st != MODAL_OK)
         return cli_fail(&err, st);
-    w->maximize = c->opts.maximize;
     size_t total = modal_sweep_noptions(s->axes, s->naxes);
     *first = 0;
     *count = total;
     if (cli_opts_given(&c->opts, CLI_OPT_SHARD)) {
         s->shard = c->opts.text[CLI_OPT_SHARD];
         int rc = sweep_shard_init(&w->shard, c->opts.shard_index, c->opts.shard_count,
-                                  c->params, s->axes, s->naxes, &s->o, w->crit, w->maximize);
+                                  c->params, s->axes, s->naxes, &s->o, &w->ch);
         if (rc != 0)
             return rc;
         *first = w->shard.first;
@@ -401,17 +583,17 @@ static int run_sweep(cli_common *c, sweep_cli *s, writer *w, size_t first, size_
     const char *src = modal_params_source(c->params);
     w->f = out.f;
     w->total = count;
-    w->ncols = modal_sweep_ncriteria() - (s->o.with_step ? 0 : 1);
+    w->first = first;
     w->progress = want_progress(c);
+    if (w->ch.npareto && !s->shard && !(w->spool = tmpfile())) {
+        cli_output_abort(&out);
+        return cli_usage_error("cannot create a temporary file for the rows until their "
+                               "Pareto marks are known: %s", strerror(errno));
+    }
     if (w->format == CLI_CSV && s->shard)
         sweep_shard_write_head(w->f, &w->shard);
-    if (w->format == CLI_CSV) {
-        const char *keys[MODAL_SWEEP_MAXAXES];
-        for (size_t a = 0; a < s->naxes; a++)
-            keys[a] = s->axes[a].key;
-        w->failed |= sweep_csv_units(w->f, keys, s->naxes, w->ncols) != 0;
+    if (w->format == CLI_CSV)
         csv_header(w);
-    }
     else if (w->format == CLI_JSON)
         w->failed |= json_header(w, src, first);
     else
@@ -430,14 +612,20 @@ static int run_sweep(cli_common *c, sweep_cli *s, writer *w, size_t first, size_
         cli_output_abort(&out);
         return cli_fail(&err, st);
     }
+    if ((rc = flush_spool(w)) != 0) {
+        cli_output_abort(&out);
+        return rc;
+    }
     footer(w, st == MODAL_EINTERRUPTED);
+    if (w->write_failed)
+        return cli_output_failed(&out, w->write_failed);
     if (w->failed) { /* a JSON row or frame ran out of memory */
         cli_output_abort(&out);
         return cli_fail(NULL, MODAL_ENOMEM);
     }
     rc = cli_output_commit(&out);
     if (rc == 0 && w->format == CLI_CSV) /* only once the rows are safe */
-        best_text(w, stderr, "modal: ");
+        best_stderr(w);
     if (rc == 0 && w->unresolved)
         fprintf(stderr, "modal: warning: %zu option%s (the first: option %zu): a_w cannot be "
                         "computed (a mode inside the band that the grid cannot resolve: "
@@ -492,6 +680,9 @@ int cmd_sweep(int argc, char **argv)
         rc = check_and_run(&c, &s, &w, first, count);
     for (size_t a = 0; a < s.naxes; a++)
         modal_sweep_axis_clear(&s.axes[a]);
+    if (w.spool)
+        fclose(w.spool);
+    sweep_front_free(&w.front);
     cli_common_free(&c);
     return rc;
 }

@@ -25,8 +25,19 @@ static const char merge_usage[] =
     "there once, complete, and from the same sweep (same parameters, --vary ranges,\n"
     "road, speed, band and step options).  The best is chosen by the shards' own\n"
     "criterion unless --minimize or --maximize names another column of the CSV\n"
-    "(then from the CSV's 10 digits).  Bad shard files stop with status 2 and no\n"
-    "output.\n";
+    "(then from the CSV's 10 digits).  The shards' constraints and Pareto axes (on\n"
+    "their first lines) hold for the merge: the best is the best feasible option,\n"
+    "the closest option is named when none is feasible, and the pareto column is\n"
+    "filled in over every row, as one machine does.  Bad shard files stop with\n"
+    "status 2 and no output.\n";
+
+/* Where a file's columns are (from its header). */
+typedef struct shard_cols {
+    size_t naxes;            /* the varied keys come first */
+    long crit;               /* the merge criterion */
+    long cons[CLI_MAX_CONSTRAINTS], feasible; /* with constraints */
+    long pareto[CLI_MAX_PARETO], mark;        /* with Pareto axes: their columns, the mark */
+} shard_cols;
 
 typedef struct shard_file {
     const char *path;
@@ -35,9 +46,11 @@ typedef struct shard_file {
     char *header;        /* the CSV header line, newline included */
     char *units;         /* its "# units: ..." line (cli_units.h), or NULL */
     size_t header_line;  /* 3 after a units line, 2 without */
+    shard_cols col;
     long rows_at;        /* byte offset of its first row */
     size_t rows;
     double *vals;        /* the merge criterion of each row, NaN where empty */
+    double *cv, *pv, *kv;/* per row: constraint values, Pareto axes, keys (as written) */
 } shard_file;
 
 typedef struct merge {
@@ -47,9 +60,12 @@ typedef struct merge {
     const char *crit_name; /* --minimize/--maximize, NULL: the shards' */
     int maximize;
     int crit;              /* criterion id (-1 until known) */
+    sweep_choice ch;       /* the shards' constraints and Pareto axes, the merge criterion */
     int have_best;         /* the global marks */
     size_t best;           /* option number (0-based) */
     double best_value;
+    sweep_tally tally;
+    sweep_front front;
 } merge;
 
 /* ---- messages -------------------------------------------------------------------- */
@@ -210,12 +226,38 @@ static size_t header_naxes(const char *header)
     return n;
 }
 
+/* The columns of the constraints, the Pareto axes and the two marks. */
+static int resolve_marks(shard_file *f)
+{
+    const sweep_choice *ch = &f->head.choice;
+    f->col.naxes = header_naxes(f->header);
+    f->col.feasible = header_column(f->header, "feasible");
+    f->col.mark = header_column(f->header, "pareto");
+    const char *miss = NULL;
+    for (size_t k = 0; k < ch->ncons && !miss; k++)
+        if ((f->col.cons[k] = header_column(f->header,
+                                            modal_sweep_criterion_name(ch->cons[k].crit))) < 0)
+            miss = modal_sweep_criterion_name(ch->cons[k].crit);
+    for (size_t k = 0; k < ch->npareto && !miss; k++)
+        if ((f->col.pareto[k] = header_column(f->header,
+                                              modal_sweep_criterion_name(ch->pareto[k]))) < 0)
+            miss = modal_sweep_criterion_name(ch->pareto[k]);
+    if (!miss && ch->ncons && f->col.feasible < 0)
+        miss = "feasible";
+    if (!miss && ch->npareto && f->col.mark != (long)count_fields(f->header) - 1)
+        miss = "pareto (last)";
+    if (miss)
+        return bad_file(f, "line 2: its first line names constraints or Pareto axes, but the "
+                           "header has no column %s", miss);
+    return 0;
+}
+
 /* The merge criterion: --minimize/--maximize, else the first file's. */
 static int resolve_criterion(merge *m, const shard_file *f, long *col)
 {
     if (m->crit < 0 && !m->crit_name) {
-        m->crit = f->head.crit;
-        m->maximize = f->head.maximize;
+        m->crit = f->head.choice.crit;
+        m->maximize = f->head.choice.maximize;
     } else if (m->crit < 0) {
         /* the shared criterion check; a merge can choose any column it finds */
         cli_opts co;
@@ -266,7 +308,55 @@ static int read_head(merge *m, shard_file *f, FILE *in, char **line, size_t *cap
     f->header = strdup(*line);
     if (!f->header)
         return cli_usage_error("out of memory");
-    return resolve_criterion(m, f, col);
+    int rc = resolve_marks(f);
+    return rc != 0 ? rc : resolve_criterion(m, f, col);
+}
+
+/* Field `col` of a row as a number (empty: NaN). */
+static int field_number(const shard_file *f, const char *line, size_t lineno, long col,
+                        double *v)
+{
+    char buf[64], *end = NULL;
+    field_text(line, (size_t)col, buf, sizeof buf);
+    *v = NAN;
+    if (!buf[0])
+        return 0;
+    *v = strtod(buf, &end);
+    if (*end != '\0')
+        return bad_file(f, "line %zu: column %ld '%s' is not a number", lineno, col + 1, buf);
+    return 0;
+}
+
+/* The values the global marks need; the feasible column must be what the
+ * constraints say, the pareto column empty (the merge marks). */
+static int read_marks(shard_file *f, const char *line, size_t lineno)
+{
+    const sweep_choice *ch = &f->head.choice;
+    size_t r = f->rows;
+    int rc = 0;
+    for (size_t a = 0; rc == 0 && a < f->col.naxes; a++)
+        rc = field_number(f, line, lineno, (long)a, &f->kv[r * f->col.naxes + a]);
+    for (size_t k = 0; rc == 0 && k < ch->ncons; k++)
+        rc = field_number(f, line, lineno, f->col.cons[k], &f->cv[r * ch->ncons + k]);
+    for (size_t k = 0; rc == 0 && k < ch->npareto; k++)
+        rc = field_number(f, line, lineno, f->col.pareto[k], &f->pv[r * ch->npareto + k]);
+    if (rc != 0)
+        return rc;
+    char buf[16];
+    if (ch->ncons) {
+        field_text(line, (size_t)f->col.feasible, buf, sizeof buf);
+        int want = sweep_feasible(ch, &f->cv[r * ch->ncons]);
+        if (strcmp(buf, want ? "1" : "0") != 0)
+            return bad_file(f, "line %zu: feasible '%s', but its values %s the constraints",
+                            lineno, buf, want ? "meet" : "do not meet");
+    }
+    if (ch->npareto) {
+        field_text(line, (size_t)f->col.mark, buf, sizeof buf);
+        if (buf[0])
+            return bad_file(f, "line %zu: a pareto mark '%s' in a shard (shards leave it empty: "
+                               "it needs every row)", lineno, buf);
+    }
+    return 0;
 }
 
 /* One data row (line `lineno`): its field count and its criterion value. */
@@ -278,16 +368,13 @@ static int read_row(shard_file *f, const char *line, size_t lineno, long col)
     if (got != want)
         return bad_file(f, "line %zu: %zu fields, expected %zu as in its header", lineno, got,
                         want);
-    char buf[64], *end = NULL;
-    field_text(line, (size_t)col, buf, sizeof buf);
     double v = NAN;
-    if (buf[0]) {
-        v = strtod(buf, &end);
-        if (*end != '\0')
-            return bad_file(f, "line %zu: column %ld '%s' is not a number", lineno, col + 1, buf);
-    }
-    f->vals[f->rows++] = v;
-    return 0;
+    int rc = field_number(f, line, lineno, col, &v);
+    if (rc == 0)
+        rc = read_marks(f, line, lineno);
+    if (rc == 0)
+        f->vals[f->rows++] = v;
+    return rc;
 }
 
 /* The end line; nothing may follow it. */
@@ -309,7 +396,7 @@ static int read_end(merge *m, shard_file *f, FILE *in, const char *line, size_t 
         return bad_file(f, "line %zu: its best option %zu is not one of its options", lineno,
                         f->end.best + 1);
     /* the exact best must be the row's value as the CSV prints it */
-    if (f->end.have_best && m->crit == f->head.crit) {
+    if (f->end.have_best && m->crit == f->head.choice.crit) {
         char txt[64];
         snprintf(txt, sizeof txt, "%.10g", f->end.value);
         if (strtod(txt, NULL) != f->vals[f->end.best - f->head.first])
@@ -321,8 +408,12 @@ static int read_end(merge *m, shard_file *f, FILE *in, const char *line, size_t 
 
 static int read_rows(merge *m, shard_file *f, FILE *in, char **line, size_t *cap, long col)
 {
-    f->vals = malloc((f->head.n + 1) * sizeof *f->vals);
-    if (!f->vals)
+    size_t n = f->head.n + 1;
+    f->vals = malloc(n * sizeof *f->vals);
+    f->kv = malloc(n * (f->col.naxes + 1) * sizeof *f->kv);
+    f->cv = malloc(n * (f->head.choice.ncons + 1) * sizeof *f->cv);
+    f->pv = malloc(n * (f->head.choice.npareto + 1) * sizeof *f->pv);
+    if (!f->vals || !f->kv || !f->cv || !f->pv)
         return cli_usage_error("out of memory");
     for (size_t lineno = f->header_line + 1;; lineno++) {
         errno = 0;
@@ -387,12 +478,13 @@ static int check_same_sweep(const merge *m, const shard_file *f)
                         f0->head.index, f0->head.count);
     if (strcmp(f->header, f0->header) != 0)
         return bad_file(f, "its CSV header differs from that of '%s'", f0->path);
-    if (!m->crit_name && (f->head.crit != f0->head.crit || f->head.maximize != f0->head.maximize))
+    const sweep_choice *c = &f->head.choice, *c0 = &f0->head.choice;
+    if (!m->crit_name && (c->crit != c0->crit || c->maximize != c0->maximize))
         return bad_file(f, "its best is by %s %s, that of '%s' by %s %s: give --minimize or "
-                           "--maximize", f->head.maximize ? "maximize" : "minimize",
-                        modal_sweep_criterion_name(f->head.crit), f0->path,
-                        f0->head.maximize ? "maximize" : "minimize",
-                        modal_sweep_criterion_name(f0->head.crit));
+                           "--maximize", c->maximize ? "maximize" : "minimize",
+                        modal_sweep_criterion_name(c->crit), f0->path,
+                        c0->maximize ? "maximize" : "minimize",
+                        modal_sweep_criterion_name(c0->crit));
     return 0;
 }
 
@@ -433,38 +525,60 @@ static int better(const merge *m, double v)
 }
 
 /* Marks that depend on every row of the sweep are computed here, once, over
- * all shards in option order, never per shard: today the best option (the
- * first of the best values, as modal_sweep_run's caller keeps it); the
- * feasible and Pareto marks go here too when the sweep gets them.  By the
+ * all shards in option order, never per shard: the tally of the
+ * constraints (feasible counts, the closest option when none is feasible),
+ * the best feasible option (the first of the best values, as
+ * modal_sweep_run's caller keeps it) and the Pareto marks, from the values
+ * as the CSV writes them, as the single-machine sweep compares them.  By the
  * shards' own criterion the best comes from their end lines, exact to the
  * bit; by another one from the CSV's digits. */
-static void global_marks(merge *m)
+static int global_marks(merge *m)
 {
+    m->ch = m->files[0].head.choice;
+    m->ch.crit = m->crit;
+    m->ch.maximize = m->maximize;
     int exact = 1;
     for (size_t k = 0; k < m->nfiles; k++)
-        exact &= m->crit == m->files[k].head.crit && m->maximize == m->files[k].head.maximize;
+        exact &= m->crit == m->files[k].head.choice.crit &&
+                 m->maximize == m->files[k].head.choice.maximize;
     m->have_best = 0;
     for (size_t k = 0; k < m->nfiles; k++) {
         const shard_file *f = &m->files[k];
-        if (exact) {
-            if (f->end.have_best && better(m, f->end.value)) {
-                m->have_best = 1;
-                m->best = f->end.best;
-                m->best_value = f->end.value;
-            }
-            continue;
+        if (exact && f->end.have_best && better(m, f->end.value)) {
+            m->have_best = 1;
+            m->best = f->end.best;
+            m->best_value = f->end.value;
         }
-        for (size_t r = 0; r < f->rows; r++)
-            if (better(m, f->vals[r])) {
+        size_t nk = f->col.naxes < MODAL_SWEEP_MAXAXES ? f->col.naxes : MODAL_SWEEP_MAXAXES;
+        for (size_t r = 0; r < f->rows; r++) {
+            char keys[MODAL_SWEEP_MAXAXES][SWEEP_KEYTEXT], name[MODAL_SWEEP_KEY_MAX];
+            for (size_t a = 0; a < nk; a++) {
+                field_text(f->header, a, name, sizeof name);
+                snprintf(keys[a], SWEEP_KEYTEXT, "%s=%.10g", name, f->kv[r * f->col.naxes + a]);
+            }
+            int feasible = sweep_tally_row(&m->tally, &m->ch, f->head.first + r,
+                                           &f->cv[r * m->ch.ncons],
+                                           (const char (*)[SWEEP_KEYTEXT])keys, nk);
+            if (!exact && feasible && better(m, f->vals[r])) {
                 m->have_best = 1;
                 m->best = f->head.first + r;
                 m->best_value = f->vals[r];
             }
+            if (m->ch.npareto &&
+                sweep_front_add(&m->front, &m->ch, &f->pv[r * m->ch.npareto], feasible) != 0)
+                return cli_usage_error("out of memory");
+        }
     }
+    modal_error err;
+    modal_error_clear(&err);
+    if (m->ch.npareto && sweep_front_mark(&m->front, &m->ch, &err) != MODAL_OK)
+        return cli_fail(&err, err.status);
+    return 0;
 }
 
-/* Copy the file's rows to out; keep the best row's line in *best_line. */
-static int copy_rows(const merge *m, const shard_file *f, FILE *out, char **best_line)
+/* Copy the file's rows to out (the Pareto mark filled in from option
+ * `done` on). */
+static int copy_rows(const merge *m, const shard_file *f, FILE *out, size_t done)
 {
     FILE *in = fopen(f->path, "r");
     char *line = NULL;
@@ -475,9 +589,12 @@ static int copy_rows(const merge *m, const shard_file *f, FILE *out, char **best
             ssize_t len = getline(&line, &cap, in);
             if (len <= 0 || line[len - 1] != '\n' || line[0] == '#')
                 break;
-            fputs(line, out);
-            if (m->have_best && f->head.first + r == m->best)
-                *best_line = strdup(line);
+            if (m->ch.npareto) {
+                line[len - 1] = '\0';
+                fprintf(out, "%s%d\n", line, m->front.mark[done + r]);
+            } else {
+                fputs(line, out);
+            }
         }
     }
     free(line);
@@ -489,24 +606,35 @@ static int copy_rows(const merge *m, const shard_file *f, FILE *out, char **best
     return 1;
 }
 
-/* The best as the single-machine sweep prints it (best_text in cmd_sweep.c). */
-static void print_best(const merge *m, const char *best_line)
+/* The best as the single-machine sweep prints it (sweep_choice_report). */
+static void print_best(const merge *m)
 {
-    const char *cname = modal_sweep_criterion_name(m->crit);
-    if (!m->have_best || !best_line) {
-        fprintf(stderr, "modal: best: no option has a value of %s\n", cname);
-        return;
+    sweep_best b;
+    memset(&b, 0, sizeof b);
+    b.have = m->have_best;
+    b.option = m->best;
+    b.value = m->best_value;
+    const shard_file *f0 = &m->files[0];
+    b.nkeys = f0->col.naxes < SWEEP_MAXKEYS ? f0->col.naxes : SWEEP_MAXKEYS;
+    char names[SWEEP_MAXKEYS][MODAL_SWEEP_KEY_MAX];
+    for (size_t a = 0; a < b.nkeys; a++) {
+        field_text(f0->header, a, names[a], sizeof names[a]);
+        b.key[a] = names[a];
+        double lo = INFINITY, hi = -INFINITY, v = NAN;
+        for (size_t k = 0; k < m->nfiles; k++) {
+            const shard_file *f = &m->files[k];
+            for (size_t r = 0; r < f->rows; r++) {
+                double x = f->kv[r * f->col.naxes + a];
+                lo = fmin(lo, x);
+                hi = fmax(hi, x);
+                if (f->head.first + r == m->best)
+                    v = x;
+            }
+        }
+        snprintf(b.keytext[a], SWEEP_KEYTEXT, "%.10g", v);
+        b.edge[a] = sweep_edge(v, lo, hi);
     }
-    const char *header = m->files[0].header;
-    fprintf(stderr, "modal: best (%s %s): option %zu:", m->maximize ? "highest" : "lowest",
-            cname, m->best + 1);
-    char key[128], value[64];
-    for (size_t a = 0; a < header_naxes(header); a++) {
-        field_text(header, a, key, sizeof key);
-        field_text(best_line, a, value, sizeof value);
-        fprintf(stderr, " %s=%s", key, value);
-    }
-    fprintf(stderr, ", %s = %.6g\n", cname, m->best_value);
+    sweep_choice_report(stderr, "modal: ", &m->ch, &b, &m->tally);
 }
 
 static int write_merged(const merge *m)
@@ -515,21 +643,21 @@ static int write_merged(const merge *m)
     int rc = cli_output_open(&out, m->output);
     if (rc != 0)
         return rc;
-    char *best_line = NULL;
     if (m->files[0].units)
         fputs(m->files[0].units, out.f);
     fputs(m->files[0].header, out.f);
-    for (size_t k = 0; rc == 0 && k < m->nfiles; k++)
-        rc = copy_rows(m, &m->files[k], out.f, &best_line);
+    size_t done = 0;
+    for (size_t k = 0; rc == 0 && k < m->nfiles; k++) {
+        rc = copy_rows(m, &m->files[k], out.f, done);
+        done += m->files[k].rows;
+    }
     if (rc != 0) {
         cli_output_abort(&out);
-        free(best_line);
         return rc;
     }
     rc = cli_output_commit(&out);
-    if (rc == 0) /* only once the rows are safe */
-        print_best(m, best_line);
-    free(best_line);
+    if (rc == 0)
+        print_best(m);
     return rc;
 }
 
@@ -543,15 +671,19 @@ int cmd_sweep_merge(int argc, char **argv)
         rc = scan_file(&m, &m.files[k]);
     if (rc == 0)
         rc = check_set(&m);
-    if (rc == 0) {
-        global_marks(&m);
+    if (rc == 0)
+        rc = global_marks(&m);
+    if (rc == 0)
         rc = write_merged(&m);
-    }
     for (size_t k = 0; k < m.nfiles; k++) {
         free(m.files[k].header);
         free(m.files[k].units);
         free(m.files[k].vals);
+        free(m.files[k].kv);
+        free(m.files[k].cv);
+        free(m.files[k].pv);
     }
+    sweep_front_free(&m.front);
     free(m.files);
     return rc < 0 ? 0 : rc;
 }

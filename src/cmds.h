@@ -9,6 +9,9 @@
  * exits and keeps no state between calls, so it may run many times in one
  * process (the command-line fuzz target does). */
 int modal_main(int argc, char **argv);
+/* The process's entry (src/modal.c): as modal_main, but the process exits
+ * next, so a signal after the command has finished is discarded. */
+int modal_main_exit(int argc, char **argv);
 
 #define MODAL_DECLARE_CMD(name) \
     int cmd_##name(int argc, char **argv); \
@@ -27,6 +30,7 @@ MODAL_DECLARE_CMD(run)
 MODAL_DECLARE_CMD(plot)
 MODAL_DECLARE_CMD(report)
 MODAL_DECLARE_CMD(sweep)
+MODAL_DECLARE_CMD(optimize)
 MODAL_DECLARE_CMD(compare)
 
 #endif

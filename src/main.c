@@ -28,7 +28,8 @@ static const command commands[] = {
     CMD(run, "time-domain run over a bump, pothole, random or measured road"),
     CMD(plot, "render pictures with gnuplot (frf, modes, step, comfort, sweep, all)"),
     CMD(report, "write a comfort report (Markdown + HTML + PNG)"),
-    CMD(sweep, "vary one or two parameters and compare comfort and modes"),
+    CMD(sweep, "vary one or two parameters: every option's figures, constraints, Pareto front"),
+    CMD(optimize, "the continuous optimum of a criterion under constraints (NLopt)"),
     CMD(compare, "compare whole designs (parameter files) side by side"),
 };
 #define NCOMMANDS (sizeof commands / sizeof commands[0])
@@ -122,5 +123,21 @@ int modal_main(int argc, char **argv)
     int rc = dispatch(argc, argv);
     cli_inputs_clear();
     cli_signals_restore();
+    return rc == CLI_DONE ? 0 : rc;
+}
+
+int modal_main_exit(int argc, char **argv)
+{
+    cli_signals_install();
+    int rc = dispatch(argc, argv);
+    /* The command has finished and its output is complete: a signal from
+     * here on stays pending and dies with the process (the handlers are
+     * not restored, the signals never unblocked), so the status it returned
+     * stands.  Restoring the default actions instead let a signal during
+     * exit (a sanitized build's leak check takes a while) kill a finished
+     * sweep with 128 + the signal and no "interrupted" line. */
+    sigset_t old;
+    cli_signals_block(&old);
+    cli_inputs_clear();
     return rc == CLI_DONE ? 0 : rc;
 }

@@ -62,6 +62,8 @@ static uint64_t hash_opts(uint64_t h, const modal_sweep_opts *o)
     h = fnv_int(h, o->comfort.road_case);
     h = fnv_int(h, o->comfort.weighting);
     h = fnv_int(h, o->with_step);
+    if (o->ride_figures) /* hashed only when asked: the ids of plain sweeps stay */
+        h = fnv_int(h, (long long)o->ride_figures);
     if (!o->with_step)
         return h; /* the step settings do not touch the rows then */
     h = fnv_double(h, o->step_height);
@@ -73,8 +75,27 @@ static uint64_t hash_opts(uint64_t h, const modal_sweep_opts *o)
     return fnv_double(h, o->sim.rtol);
 }
 
+/* The constraints and Pareto axes, when given (the ids of plain sweeps stay). */
+static uint64_t hash_choice(uint64_t h, const sweep_choice *ch)
+{
+    if (!ch || (ch->ncons == 0 && ch->npareto == 0))
+        return h;
+    h = fnv_int(h, (long long)ch->ncons);
+    for (size_t k = 0; k < ch->ncons; k++) {
+        h = fnv_str(h, modal_sweep_criterion_name(ch->cons[k].crit));
+        h = fnv_int(h, ch->cons[k].op);
+        h = fnv_double(h, ch->cons[k].bound);
+    }
+    h = fnv_int(h, (long long)ch->npareto);
+    for (size_t k = 0; k < ch->npareto; k++) {
+        h = fnv_str(h, modal_sweep_criterion_name(ch->pareto[k]));
+        h = fnv_int(h, ch->pareto_max[k]);
+    }
+    return h;
+}
+
 int sweep_shard_id(const modal_params *base, const modal_sweep_axis *axes, size_t naxes,
-                   const modal_sweep_opts *o, uint64_t *id)
+                   const modal_sweep_opts *o, const sweep_choice *ch, uint64_t *id)
 {
     char *text = NULL;
     size_t len = 0;
@@ -96,23 +117,23 @@ int sweep_shard_id(const modal_params *base, const modal_sweep_axis *axes, size_
         for (size_t k = 0; k < axes[a].n; k++)
             h = fnv_double(h, axes[a].values[k]);
     }
-    *id = hash_opts(h, o);
+    *id = hash_choice(hash_opts(h, o), ch);
     return 0;
 }
 
 int sweep_shard_init(sweep_shard *sh, size_t index, size_t count, const modal_params *base,
                      const modal_sweep_axis *axes, size_t naxes, const modal_sweep_opts *o,
-                     int crit, int maximize)
+                     const sweep_choice *ch)
 {
     memset(sh, 0, sizeof *sh);
     sh->index = index;
     sh->count = count;
     sh->total = modal_sweep_noptions(axes, naxes);
     modal_sweep_shard_range(sh->total, sh->index, sh->count, &sh->first, &sh->n);
-    sh->crit = crit;
-    sh->maximize = maximize;
+    sh->choice = *ch;
+    sh->choice.ncols = 0; /* the header says which columns */
     snprintf(sh->version, sizeof sh->version, "%s", modal_version());
-    if (sweep_shard_id(base, axes, naxes, o, &sh->id) != 0) {
+    if (sweep_shard_id(base, axes, naxes, o, ch, &sh->id) != 0) {
         fprintf(stderr, "modal: error: out of memory\n");
         return 1;
     }
@@ -131,10 +152,19 @@ static void head_text(char *buf, size_t cap, const sweep_shard *sh)
         snprintf(range, sizeof range, "none");
     else
         snprintf(range, sizeof range, "%zu-%zu", sh->first + 1, sh->first + sh->n);
+    char cons[1024] = "", pareto[256] = "";
+    if (sh->choice.ncons) {
+        sweep_constraints_text(&sh->choice, cons + 13, sizeof cons - 13);
+        memcpy(cons, "; subject to ", 13);
+    }
+    if (sh->choice.npareto) {
+        sweep_pareto_text(&sh->choice, pareto + 9, sizeof pareto - 9);
+        memcpy(pareto, "; pareto ", 9);
+    }
     snprintf(buf, cap, HEAD_PREFIX "%zu/%zu: options %s of %zu; sweep %016" PRIx64
-             "; %s %s; modal %s", sh->index, sh->count, range, sh->total, sh->id,
-             sh->maximize ? "maximize" : "minimize", modal_sweep_criterion_name(sh->crit),
-             sh->version);
+             "; %s %s%s%s; modal %s", sh->index, sh->count, range, sh->total, sh->id,
+             sh->choice.maximize ? "maximize" : "minimize",
+             modal_sweep_criterion_name(sh->choice.crit), cons, pareto, sh->version);
 }
 
 static void end_text(char *buf, size_t cap, const sweep_shard *sh, const sweep_shard_end *e)
@@ -145,14 +175,14 @@ static void end_text(char *buf, size_t cap, const sweep_shard *sh, const sweep_s
         return;
     if (e->have_best)
         snprintf(buf + k, cap - (size_t)k, "best option %zu, %s = %.17g", e->best + 1,
-                 modal_sweep_criterion_name(sh->crit), e->value);
+                 modal_sweep_criterion_name(sh->choice.crit), e->value);
     else
         snprintf(buf + k, cap - (size_t)k, "best: none");
 }
 
 void sweep_shard_write_head(FILE *f, const sweep_shard *sh)
 {
-    char line[512];
+    char line[1536];
     head_text(line, sizeof line, sh);
     fprintf(f, "%s\n", line);
 }
@@ -175,22 +205,66 @@ static int chomp(const char *line, char *buf, size_t cap)
     return 0;
 }
 
+/* The optional "; subject to A, B" and "; pareto C,D" parts of a first
+ * line, read by the options' own parsers; -1 if one does not parse. */
+static int parse_marks(const char *rest, sweep_shard *sh)
+{
+    cli_opts o;
+    cli_opts_init(&o, 0);
+    modal_error err;
+    char part[1024];
+    if (strncmp(rest, "; subject to ", 13) == 0) {
+        rest += 13;
+        size_t len = strcspn(rest, ";");
+        for (size_t at = 0; at < len;) {
+            size_t n = strcspn(rest + at, ",;");
+            if (n >= sizeof part)
+                return -1;
+            memcpy(part, rest + at, n);
+            part[n] = '\0';
+            if (cli_opts_set(&o, CLI_OPT_SUBJECT_TO, part, &err) != MODAL_OK)
+                return -1;
+            at += n + (rest[at + n] == ',' ? 2 : 0); /* ", " between constraints */
+        }
+        rest += len;
+    }
+    if (strncmp(rest, "; pareto ", 9) == 0) {
+        rest += 9;
+        size_t len = strcspn(rest, ";");
+        if (len >= sizeof part)
+            return -1;
+        memcpy(part, rest, len);
+        part[len] = '\0';
+        if (cli_opts_set(&o, CLI_OPT_PARETO, part, &err) != MODAL_OK)
+            return -1;
+        rest += len;
+    }
+    memcpy(sh->choice.cons, o.constraints, sizeof o.constraints);
+    sh->choice.ncons = o.nconstraints;
+    memcpy(sh->choice.pareto, o.pareto, sizeof o.pareto);
+    memcpy(sh->choice.pareto_max, o.pareto_max, sizeof o.pareto_max);
+    sh->choice.npareto = o.npareto;
+    cli_opts_free(&o);
+    return sscanf(rest, "; modal %31s", sh->version) == 1 ? 0 : -1;
+}
+
 /* The parsers read the fields with sscanf, then write the line again from
  * them: only a line that is exactly what the writer writes is accepted. */
 int sweep_shard_parse_head(const char *line, sweep_shard *sh)
 {
-    char in[512], range[64], goal[16], crit[32], again[512];
+    char in[1536], range[64], goal[16], crit[32], again[1536];
     unsigned long long id = 0;
+    int at = 0;
     if (chomp(line, in, sizeof in) != 0)
         return -1;
     memset(sh, 0, sizeof *sh);
-    if (sscanf(in, HEAD_PREFIX "%zu/%zu: options %63s of %zu; sweep %16llx; %15s %31[^;]; "
-               "modal %31s", &sh->index, &sh->count, range, &sh->total, &id, goal, crit,
-               sh->version) != 8)
+    if (sscanf(in, HEAD_PREFIX "%zu/%zu: options %63s of %zu; sweep %16llx; %15s %31[^;]%n",
+               &sh->index, &sh->count, range, &sh->total, &id, goal, crit, &at) != 7 ||
+        parse_marks(in + at, sh) != 0)
         return -1;
     sh->id = id;
-    sh->crit = modal_sweep_criterion_lookup(crit);
-    sh->maximize = strcmp(goal, "maximize") == 0;
+    sh->choice.crit = modal_sweep_criterion_lookup(crit);
+    sh->choice.maximize = strcmp(goal, "maximize") == 0;
     size_t a = 0, b = 0;
     if (strcmp(range, "none") == 0) {
         sh->n = 0;
@@ -200,7 +274,7 @@ int sweep_shard_parse_head(const char *line, sweep_shard *sh)
     } else {
         return -1;
     }
-    if (sh->crit < 0 || sh->count < 1 || sh->index < 1 || sh->index > sh->count)
+    if (sh->choice.crit < 0 || sh->count < 1 || sh->index < 1 || sh->index > sh->count)
         return -1;
     head_text(again, sizeof again, sh);
     return strcmp(again, in) == 0 ? 0 : -1;
@@ -230,7 +304,7 @@ int sweep_shard_parse_end(const char *line, const sweep_shard *sh, sweep_shard_e
     if (strcmp(rest, "; best: none") != 0) {
         end->have_best = 1;
         if (sscanf(rest, "; best option %zu, %31s = %lf", &end->best, crit, &end->value) != 3 ||
-            end->best < 1 || strcmp(crit, modal_sweep_criterion_name(sh->crit)) != 0)
+            end->best < 1 || strcmp(crit, modal_sweep_criterion_name(sh->choice.crit)) != 0)
             return -1;
         end->best--;
     }

@@ -11,14 +11,19 @@
  *   ...                                                (the shard's rows)
  *   # end of modal sweep shard 2/4: 50 rows; best option 57, head_aw_max = 0.49580249999996123
  *
- * An empty shard (N > options) says "options none of T" and "0 rows; best:
- * none".  The sweep id is the 64-bit FNV-1a hash of everything that defines
- * the rows (see sweep_shard_id).  The end line holds the shard's best option
- * with its value to 17 digits, so that the merged best is the one the
- * single-machine sweep finds even where the CSV's 10 digits tie; an
- * interrupted run says "N rows, interrupted".  The merge reads a shard with
- * or without the units line and writes the first shard's.  The line formats
- * are written and read here only.
+ * With constraints and Pareto axes the first line names them after the
+ * criterion, "...; minimize head_aw_max; subject to seat_travel_rms_max<=0.01,
+ * seat_sag_max<=0.05; pareto head_aw_max,seat_travel_rms_max; modal 0.2.0",
+ * the rows carry their feasible column, and the pareto column is left empty
+ * (it needs every row: the merge fills it in).  An empty shard (N > options)
+ * says "options none of T" and "0 rows; best: none".  The sweep id is the
+ * 64-bit FNV-1a hash of everything that defines the rows and their marks
+ * (see sweep_shard_id).  The end line holds the shard's best (feasible)
+ * option with its value to 17 digits, so that the merged best is the one
+ * the single-machine sweep finds even where the CSV's 10 digits tie; an
+ * interrupted run says "N rows, interrupted".  The line formats are written
+ * and read here only.  The merge reads a shard with or without the units
+ * line and writes the first shard's.
  */
 #ifndef MODAL_SWEEP_SHARD_H
 #define MODAL_SWEEP_SHARD_H
@@ -27,14 +32,14 @@
 #include <stdio.h>
 #include "modal/params.h"
 #include "modal/sweep.h"
+#include "sweep_choice.h"
 
 /* One shard's identity (its first line). */
 typedef struct sweep_shard {
     size_t index, count;     /* I/N, 1 <= I <= N */
     size_t first, n, total;  /* options [first, first + n) of total (0-based) */
     uint64_t id;             /* sweep_shard_id */
-    int crit;                /* modal_sweep_criterion id of the best option */
-    int maximize;
+    sweep_choice choice;     /* criterion, constraints, Pareto axes (not the columns) */
     char version[32];        /* modal_version() of the writer */
 } sweep_shard;
 
@@ -49,19 +54,20 @@ typedef struct sweep_shard_end {
 
 /* FNV-1a 64 of what defines the rows: the modal version, the base parameter
  * set as modal_params_write writes it (every value exactly, and which per-seat
- * or per-wheel values are overrides), the axes (keys and every value's bits)
- * and the evaluation options (road, speed, band, points, weighting, road case,
- * and with the step run its height, dt, duration and integrator).  Not the
- * thread count or the criterion: they do not change the rows.  0 or 1 (out of
- * memory). */
+ * or per-wheel values are overrides), the axes (keys and every value's bits),
+ * the evaluation options (road, speed, band, points, weighting, road case,
+ * the ride figures computed, and with the step run its height, dt, duration
+ * and integrator) and the marks' definitions (constraints and Pareto axes,
+ * when given).  Not the thread count or the criterion: they do not change
+ * the rows.  0 or 1 (out of memory). */
 int sweep_shard_id(const modal_params *base, const modal_sweep_axis *axes, size_t naxes,
-                   const modal_sweep_opts *o, uint64_t *id);
+                   const modal_sweep_opts *o, const sweep_choice *ch, uint64_t *id);
 
-/* Fill sh for the --shard spec "I/N" of this sweep: range, id, criterion.
- * 0, or an exit code after a message. */
+/* Fill sh for the --shard spec "I/N" of this sweep: range, id, criterion,
+ * constraints and Pareto axes.  0, or an exit code after a message. */
 int sweep_shard_init(sweep_shard *sh, size_t index, size_t count, const modal_params *base,
                      const modal_sweep_axis *axes, size_t naxes, const modal_sweep_opts *o,
-                     int crit, int maximize);
+                     const sweep_choice *ch);
 
 void sweep_shard_write_head(FILE *f, const sweep_shard *sh);
 void sweep_shard_write_end(FILE *f, const sweep_shard *sh, const sweep_shard_end *end);

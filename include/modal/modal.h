@@ -22,6 +22,8 @@
  *   modal/tdcomfort.h  ISO 2631-1 measures in the time domain
  *   modal/sweep.h      parameter sweeps over a thread pool
  *   modal/noise.h      the noise floor: which results are rounding noise
+ *   modal/choice.h     constraints, feasibility and Pareto marks of options
+ *   modal/optimize.h   a constrained optimum within bounds (NLopt COBYLA)
  * Link with `pkg-config --cflags --libs modal`.
  */
 #ifndef MODAL_MODAL_H
@@ -46,5 +48,7 @@
 #include "modal/tdcomfort.h"
 #include "modal/sweep.h"
 #include "modal/noise.h"
+#include "modal/choice.h"
+#include "modal/optimize.h"
 
 #endif

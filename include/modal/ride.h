@@ -69,7 +69,8 @@
 #define MODAL_MSDV_FMAX 0.5
 
 /* The figures to compute (opts.figures); each pulls in the responses it
- * needs, nothing more. */
+ * needs, nothing more.  The statics (sag, tyre_load, suspension_sag) come
+ * with every call; MODAL_RIDE_STATIC asks for them alone. */
 enum {
     MODAL_RIDE_SEAT = 1 << 0,       /* aw_seat, a8, hgcz, vdv_est */
     MODAL_RIDE_HEAD = 1 << 1,       /* aw_head */
@@ -81,7 +82,9 @@ enum {
     MODAL_RIDE_TRAVEL = 1 << 7,     /* travel_rms */
     MODAL_RIDE_SUSPENSION = 1 << 8, /* suspension_rms */
     MODAL_RIDE_TYRE = 1 << 9,       /* tyre_load_rms, tyre_load_ratio */
-    MODAL_RIDE_ALL = (1 << 10) - 1
+    MODAL_RIDE_STATIC = 1 << 10,    /* nothing more: sag, tyre_load and suspension_sag
+                                       (always computed) alone cost no response */
+    MODAL_RIDE_ALL = (1 << 11) - 1
 };
 
 typedef struct modal_ride_opts {

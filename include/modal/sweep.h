@@ -13,7 +13,16 @@
  *     vehicle.speed when none is given;
  *   - optionally the paper's step run (modal_sim_run, a step of step_height
  *     at t = 0 on the front wheels, one wheelbase later on the rear): peak
- *     |acceleration| over the heads.
+ *     |acceleration| over the heads;
+ *   - optionally the ride figures of modal/ride.h on the same road (one
+ *     modal_ride_evaluate call for the figures asked in ride_figures, on
+ *     the comfort band and grid, ISO 2631-1 weightings whatever the
+ *     comfort weighting): total value, SEAT %, seat travel, suspension
+ *     travel, tyre load ratio and the static sags.
+ * Which columns an evaluation fills depends on the options
+ * (modal_sweep_criterion_available): the mode frequencies and a_w always,
+ * head_acc_peak with the step run, a ride column when its figures are
+ * asked, so that a sweep pays only for what it reports.
  *
  * modal_sweep_run spreads options over a pool of POSIX threads (each worker
  * owns its workspaces and reuses them; a worker takes the next option under
@@ -38,6 +47,7 @@
 #include <stddef.h>
 #include "modal/comfort.h"
 #include "modal/params.h"
+#include "modal/ride.h"
 #include "modal/sim.h"
 #include "modal/status.h"
 
@@ -108,6 +118,8 @@ typedef struct modal_sweep_opts {
     modal_sim_opts sim;  /* dt, duration, hold, propagator (speed is overwritten) */
     int nthreads;        /* workers; <= 0: the number of online processors */
     char road_class[4];  /* "C" when gd0 is a class value, "" if custom (reports) */
+    unsigned ride_figures; /* MODAL_RIDE_* bits of the ride columns to compute
+                              (modal_sweep_criterion_figures); default 0: none */
 } modal_sweep_opts;
 
 void modal_sweep_opts_default(modal_sweep_opts *o);
@@ -115,12 +127,14 @@ void modal_sweep_opts_default(modal_sweep_opts *o);
 /* The road as text for reports: "ISO 8608 class C" or "Gd(n0) = 2.56e-04 m^3, w = 2". */
 void modal_sweep_road_describe(const modal_sweep_opts *o, char *buf, size_t cap);
 
-/* Check gd0 > 0, finite waviness, speed >= 0, the comfort options, and with
- * the step run dt, duration > 0 and a finite step height.  MODAL_EINPUT. */
+/* Check gd0 > 0, finite waviness, speed >= 0, the comfort options, ride
+ * figures among MODAL_RIDE_ALL, and with the step run dt, duration > 0 and
+ * a finite step height.  MODAL_EINPUT. */
 int modal_sweep_opts_check(const modal_sweep_opts *o, modal_error *err);
 
 /* One option's figures.  NaN where there is nothing (no such mode, empty
- * seat, step run not asked). */
+ * seat, step run or ride figure not asked).  Maxima are over the occupied
+ * seats, or the four wheels. */
 typedef struct modal_sweep_result {
     size_t index;                       /* option number in the full grid */
     double value[MODAL_SWEEP_MAXAXES];  /* the varied values */
@@ -133,19 +147,42 @@ typedef struct modal_sweep_result {
     int aw_unresolved;                  /* 1: a mode inside the band is not resolved by
                                            the grid (modal_comfort_check_modes): the
                                            a_w fields are NaN, the rest is computed */
+    /* the ride figures (modal/ride.h), when asked */
+    double av[MODAL_NSEATS], av_max;    /* vibration total value, m/s^2 */
+    double seat_pct[MODAL_NSEATS], seat_pct_max;     /* SEAT %, % */
+    double travel_rms[MODAL_NSEATS], travel_rms_max; /* seat travel r.m.s., m */
+    double suspension_rms[MODAL_NWHEELS], suspension_rms_max; /* m */
+    double tyre_load_ratio[MODAL_NWHEELS], tyre_load_ratio_max; /* 1 */
+    double sag[MODAL_NSEATS], sag_max;  /* static compression of the seat mount, m */
+    double suspension_sag_max;          /* static compression of the suspension, m */
 } modal_sweep_result;
 
-/* Criteria for "best": the result fields by name: "f_bounce_hz",
- * "f_seat_hz", "f_head_hz", "seat1_aw".."seat4_aw", "head1_aw".."head4_aw",
+/* Criteria ("best", constraints, Pareto axes) are the result columns by
+ * name, ids 0..ncriteria-1 in this order: "f_bounce_hz", "f_seat_hz",
+ * "f_head_hz", "seat1_aw".."seat4_aw", "head1_aw".."head4_aw",
  * "seat_aw_max", "head_aw_max", "seat_aw_mean", "head_aw_mean",
- * "head_acc_peak", in this order (ids 0..ncriteria-1, head_acc_peak last).
- * lookup returns the id or -1. */
+ * "head_acc_peak" (the step run), then the ride columns: "seat1_av"..
+ * "seat4_av", "av_max", "seat1_pct".., "seat_pct_max",
+ * "seat1_travel_rms".., "seat_travel_rms_max", "wheel1_suspension_rms"..,
+ * "suspension_rms_max", "wheel1_tyre_load_ratio"..,
+ * "tyre_load_ratio_max", "seat1_sag".., "seat_sag_max",
+ * "suspension_sag_max".  lookup returns the id or -1. */
 int modal_sweep_criterion_lookup(const char *name);
 const char *modal_sweep_criterion_name(int id);  /* NULL if out of range */
-/* The unit of a criterion's values: "Hz" or "m/s^2" (NULL if out of range). */
-const char *modal_sweep_criterion_unit(int id);
+const char *modal_sweep_criterion_unit(int id);  /* "Hz", "m/s^2", "%", "m", "1"; NULL */
 int modal_sweep_ncriteria(void);
 double modal_sweep_criterion_value(const modal_sweep_result *r, int id); /* NaN if bad id */
+
+/* The MODAL_RIDE_* figures column `id` needs (0: not a ride column). */
+unsigned modal_sweep_criterion_figures(int id);
+
+/* 1 if an evaluation with options o fills column id: the mode and a_w
+ * columns always, head_acc_peak with the step run, a ride column when
+ * o->ride_figures holds its figures; else 0. */
+int modal_sweep_criterion_available(const modal_sweep_opts *o, int id);
+
+/* The name closest to `name` among the criteria (for "did you mean"). */
+const char *modal_sweep_criterion_suggest(const char *name);
 
 /* Index in rows[0..n) of the smallest (maximize = 0) or largest value of a
  * criterion, ignoring NaN; the first of equal values.  n if none. */

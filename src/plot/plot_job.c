@@ -51,8 +51,11 @@ int plot_option(void *ctx, int argc, char **argv, int *i)
 
 static void plot_options(cli_opts *o)
 {
+    /* the choice options go to the sweep (sweep.png, sweep_pareto.png) */
     cli_opts_init(o, CLI_TAKES(CLI_OPT_ROAD) | CLI_TAKES(CLI_OPT_SPEED) |
-                         CLI_TAKES(CLI_OPT_SPEEDS) | CLI_TAKES(CLI_OPT_DURATION));
+                         CLI_TAKES(CLI_OPT_SPEEDS) | CLI_TAKES(CLI_OPT_DURATION) |
+                         CLI_TAKES(CLI_OPT_SUBJECT_TO) | CLI_TAKES(CLI_OPT_PARETO) |
+                         CLI_TAKES(CLI_OPT_MINIMIZE) | CLI_TAKES(CLI_OPT_MAXIMIZE));
     o->road_why = "expected an ISO 8608 road class A..H";
     o->speeds_alone = 0; /* --speed for the pictures, --speeds for a_w against speed */
 }
@@ -135,7 +138,8 @@ static const struct plot_file {
     {CLI_PLOT_COMFORT, "comfort.csv", 1}, {CLI_PLOT_COMFORT, "comfort.png", 0},
     {CLI_PLOT_COMFORT, "comfort_speed.csv", 0}, {CLI_PLOT_COMFORT, "comfort_speed.png", 0},
     {CLI_PLOT_SWEEP, "sweep.csv", 1},   {CLI_PLOT_SWEEP, "sweep.png", 0},
-    {CLI_PLOT_SWEEP, "sweep_map.csv", 0},
+    {CLI_PLOT_SWEEP, "sweep_map.dat", 0}, {CLI_PLOT_SWEEP, "sweep_front.csv", 0},
+    {CLI_PLOT_SWEEP, "sweep_pareto.png", 0},
 };
 
 static int guard_name(const char *dir, const char *name)

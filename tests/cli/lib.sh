@@ -64,6 +64,11 @@ csv_compare() {
   if [ $? -ne 0 ]; then notok "$name" "$msg"; else ok "$name"; fi
 }
 
+# same_text NAME GOT WANT : the two files are equal (a golden file)
+same_text() {
+  if cmp -s "$2" "$3"; then ok "$1"; else notok "$1" "$(diff "$3" "$2" | head -6 | tr '\n' ' ')"; fi
+}
+
 # check_no_file NAME PATH : the path must not exist (no partial output)
 check_no_file() {
   if [ -e "$2" ]; then notok "$1" "$2 exists"; else ok "$1"; fi

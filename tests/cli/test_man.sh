@@ -113,8 +113,8 @@ i=0
 while IFS= read -r line; do
   i=$((i + 1))
   args=$(printf '%s\n' "$line" | sed 's|@DATADIR@/data/params.ini|params.ini|g')
-  # shellcheck disable=SC2086  # the example's words are the arguments
-  (cd "$T/ex" && "$MODAL" $args >"$T/ex_out" 2>"$T/ex_err" </dev/null)
+  # the example's words as a shell reads them (quotes: 'CRIT<=V')
+  (cd "$T/ex" && eval "set -- $args" && "$MODAL" "$@" >"$T/ex_out" 2>"$T/ex_err" </dev/null)
   rc=$?
   if [ "$rc" -eq 0 ]; then ok "man: example $i (modal $(printf '%s' "$args" | cut -c1-40))"
   else notok "man: example $i" "modal $args: status $rc: $(head -c 200 "$T/ex_err")"; fi

@@ -58,7 +58,14 @@ gp script_comfort_speed comfort_speed.gp "$T/gp/comfort_speed.png" 1200 750 \
 gp script_sweep sweep.gp "$T/gp/sweep.png" 1200 900 \
   "datafile='$FIX/plot_sweep.csv'; xcol='seat.stiffness'; best_x=10000; best_v=0.5; best_name='head_aw_max'"
 gp script_sweep_two_keys sweep.gp "$T/gp/sweep2.png" 1200 900 \
-  "datafile='$FIX/plot_sweep2.csv'; mapfile='$FIX/plot_sweep2_map.csv'; xcol='seat.stiffness'; ycol='seat.damping'; best_x=10000; best_y=500; best_v=0.44; best_name='head_aw_max'"
+  "datafile='$FIX/plot_sweep2.csv'; xcol='seat.stiffness'; ycol='seat.damping'; yvalues='100 500'"
+# the choice: infeasible spans and constraint panel, the map with its boundary, the front
+gp script_sweep_shade sweep.gp "$T/gp/sweep_shade.png" 1200 900 \
+  "datafile='$FIX/plot_sweep.csv'; xcol='seat.stiffness'; best_x=20000; best_v=0.6; best_name='head_aw_max'; shade='8000 12000'; conscols='head_aw_max'; consbounds='0.7'"
+gp script_sweep_map sweep.gp "$T/gp/sweep_map.png" 1200 900 \
+  "datafile='$FIX/sweep_choice.csv'; xcol='seat.stiffness'; ycol='seat.damping'; yvalues='300 900'; mapfile='$FIX/plot_sweep_map.dat'; have_boundary=1; best_x=12400; best_y=900; best_v=0.46; best_name='head_aw_max'"
+gp script_sweep_pareto sweep_pareto.gp "$T/gp/sweep_pareto.png" 1100 800 \
+  "datafile='$FIX/sweep_choice.csv'; frontfile='$FIX/plot_sweep_front.csv'; xcol='head_aw_max'; ycol='seat_travel_rms_max'; have_feasible=1; best_px=0.46; best_py=0.0087; best_name='head_aw_max'"
 gp script_frf_merged frf.gp "$T/gp/frf_merged.png" 1400 1000 \
   "datafile='$FIX/plot_frf.csv'; front='1'; rear='2'; front_titles='\"front row: occupants 1 and 4 (identical)\"'; front_seats='\"seats 1 and 4 (identical)\"'; front_heads='\"heads 1 and 4 (identical)\"'; ymin=1e-9; ymax=10"
 gp script_comfort_speed_merged comfort_speed.gp "$T/gp/comfort_speed2.png" 1200 750 \
@@ -116,6 +123,20 @@ if TMPDIR="$T/tmpdir" "$MODAL" plot comfort - --speeds 10:20:2 -o "$A/stdin" <"$
 else
   notok plot_stdin "$(head -c 300 "$T/err")"
 fi
+# constraints and a Pareto front: the shaded sweep, the front, the map with its boundary
+if check_ok plot_paper_sweep_choice plot sweep "$DATA/params.ini" --vary seat.stiffness=5000:45000:9 \
+     --subject-to 'seat_travel_rms_max<=0.012' --pareto head_aw_max,seat_travel_rms_max -o "$A/choice"; then
+  png_ok plot_paper_sweep_choice_png "$A/choice/sweep.png" 1200 900 "$A/choice/sweep_pareto.png" 1100 800
+  grep -qx "$A/choice/sweep_front.csv" "$T/out" && grep -q ',feasible,pareto$' "$A/choice/sweep.csv" &&
+    [ "$(csv_rows "$A/choice/sweep_front.csv")" -eq "$(csv_data "$A/choice/sweep.csv" | awk -F, 'NR > 1 && $NF == 1' | wc -l)" ] \
+    && ok plot_paper_sweep_choice_front || notok plot_paper_sweep_choice_front "$(cat "$T/out")"
+fi
+check_ok plot_paper_sweep_map plot sweep "$DATA/params.ini" --vary seat.stiffness=8000:30000:4 --vary seat.damping=300:900:3 \
+     --subject-to 'seat_travel_rms_max<=0.012' -o "$A/map" &&
+  png_ok plot_paper_sweep_map_png "$A/map/sweep.png" 1200 900 &&
+  { [ "$(grep -c . "$A/map/sweep_map.dat")" -eq 12 ] && ok plot_paper_sweep_map_data || notok plot_paper_sweep_map_data "$(head -3 "$A/map/sweep_map.dat")"; }
+check_fails plot_sweep_bad_constraint 2 "expected CRIT<=VALUE or CRIT>=VALUE" \
+  plot sweep "$DATA/params.ini" --subject-to 'seat_travel_rms_max<0.01' -o "$T/x"
 check_ok plot_empty_seat plot frf "$DATA/params.ini" --set seat.2.occupied=false -o "$A/empty" &&
   png_ok plot_empty_seat_png "$A/empty/frf.png" 1400 1000
 # frf in dB with the unwrapped phase: the commands' options reach modal frf
@@ -129,10 +150,6 @@ if check_ok plot_step_zoom plot step "$DATA/params.ini" --duration 10 -o "$A/zoo
   png_ok plot_step_zoom_png "$A/zoom/step.png" 1800 1150 "$A/zoom/step_full.png" 1800 1150
   grep -qx "$A/zoom/step_full.png" "$T/out" && ok plot_step_full_listed || notok plot_step_full_listed "$(cat "$T/out")"
 fi
-# a two-key sweep: the grid file of the maps, a blank line after each value of the first key
-if [ -f "$A/two/sweep_map.csv" ] && [ "$(grep -c '^$' "$A/two/sweep_map.csv")" -eq 3 ] &&
-   [ "$(csv_rows "$A/two/sweep_map.csv")" -eq 9 ]; then ok plot_sweep_map_grid  # 6 rows + 3 blank lines
-else notok plot_sweep_map_grid "$(cat "$A/two/sweep_map.csv" 2>&1 | head -5)"; fi
 
 # ---- design comparison: the paper's car against a softer seat, options passed to both
 "$MODAL" defaults --set seat.stiffness=9000 --set seat.damping=400 -o "$T/soft.ini" 2>/dev/null

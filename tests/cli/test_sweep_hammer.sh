@@ -4,7 +4,8 @@
 # starts, checks its options, writes rows, writes its last lines, or after
 # it finished), five at a time.  Every one must stop within 15 s of the
 # signal, and end in one of three ways:
-#   - finished before the signal: status 0, every row;
+#   - finished before the signal (or the signal came while the finished
+#     process exited: it is discarded, src/main.c): status 0, every row;
 #   - stopped before its output was opened: status 128 + the signal, no file;
 #   - stopped after: status 128 + the signal, "sweep interrupted: K of N
 #     options written", a valid CSV of the header and K whole rows;

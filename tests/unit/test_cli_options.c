@@ -8,6 +8,7 @@
 #include "test_util.h"
 #include "cli_options.h"
 #include "cli_range.h"
+#include "sweep_choice.h"
 #include "modal/iso2631.h"
 #include "modal/iso8608.h"
 
@@ -255,6 +256,16 @@ static void test_criterion(void **state)
     assert_int_equal(set(&o, "--maximize", "f_seat_hz", &err), MODAL_OK);
     assert_int_equal(cli_opts_criterion(&o, &crit, &err), MODAL_OK);
     assert_true(o.maximize && crit == modal_sweep_criterion_lookup("f_seat_hz"));
+    /* --minimize with --maximize is bad input, in either order (cli_opts_check) */
+    assert_int_equal(set(&o, "--minimize", "head_aw_max", &err), MODAL_OK);
+    assert_int_equal(cli_opts_check(&o, &err), MODAL_EINPUT);
+    assert_non_null(strstr(err.msg, "--minimize head_aw_max and --maximize f_seat_hz: give one "
+                                    "goal, not both"));
+    cli_opts_init(&o, CLI_SWEEP_OPTS);
+    assert_int_equal(set(&o, "--minimize", "head_aw_max", &err), MODAL_OK);
+    assert_int_equal(set(&o, "--maximize", "f_seat_hz", &err), MODAL_OK);
+    assert_int_equal(cli_opts_check(&o, &err), MODAL_EINPUT);
+    cli_opts_init(&o, CLI_SWEEP_OPTS);
     assert_int_equal(set(&o, "--minimize", "head_acc_peak", &err), MODAL_OK);
     assert_int_equal(cli_opts_criterion(&o, &crit, &err), MODAL_EINPUT);
     assert_non_null(strstr(err.msg, "--minimize head_acc_peak needs --with-step"));
@@ -294,6 +305,106 @@ static void test_index_list(void **state)
     }
 }
 
+/* --subject-to, --pareto, --columns and the columns a run writes. */
+static void test_choice_options(void **state)
+{
+    (void)state;
+    cli_opts o;
+    modal_error err;
+    cli_opts_init(&o, CLI_SWEEP_OPTS | CLI_CHOICE_OPTS | CLI_TAKES(CLI_OPT_PARETO));
+    assert_int_equal(set(&o, "--subject-to", "seat_travel_rms_max<=0.01", &err), MODAL_OK);
+    assert_int_equal(set(&o, "--subject-to", "f_seat_hz>=2", &err), MODAL_OK);
+    assert_int_equal(o.nconstraints, 2);
+    assert_int_equal(o.constraints[1].op, MODAL_CONSTRAINT_GE);
+    assert_int_equal(set(&o, "--subject-to", "seat_travel_rms_max=0.01", &err), MODAL_EINPUT);
+    assert_non_null(strstr(err.msg, "--subject-to: constraint 'seat_travel_rms_max=0.01': "
+                                    "expected CRIT<=VALUE or CRIT>=VALUE"));
+    assert_int_equal(set(&o, "--subject-to", "travel<=1", &err), MODAL_EINPUT);
+    assert_non_null(strstr(err.msg, "unknown criterion 'travel'"));
+    assert_int_equal(o.nconstraints, 2);
+
+    assert_int_equal(set(&o, "--pareto", "head_aw_max,max:seat_pct_max", &err), MODAL_OK);
+    assert_int_equal(o.npareto, 2);
+    assert_true(o.pareto_max[1] && !o.pareto_max[0]);
+    assert_int_equal(o.pareto[1], modal_sweep_criterion_lookup("seat_pct_max"));
+    assert_int_equal(set(&o, "--pareto", "head_aw_max", &err), MODAL_EINPUT);
+    assert_non_null(strstr(err.msg, "expected two or three criteria"));
+    assert_int_equal(set(&o, "--pareto", "a,b,c,d", &err), MODAL_EINPUT);
+    assert_non_null(strstr(err.msg, "expected at most 3 criteria"));
+    assert_int_equal(set(&o, "--pareto", "head_aw_max,max:head_aw_max", &err), MODAL_EINPUT);
+    assert_non_null(strstr(err.msg, "head_aw_max given twice"));
+    assert_int_equal(set(&o, "--pareto", "head_aw_max,,seat_aw_max", &err), MODAL_EINPUT);
+    assert_int_equal(set(&o, "--pareto", "head_aw_max,seat_travel", &err), MODAL_EINPUT);
+    assert_non_null(strstr(err.msg, "unknown criterion 'seat_travel' (did you mean"));
+
+    assert_true(modal_sweep_ncriteria() <= 64); /* --columns keeps a bit per column */
+    assert_int_equal(set(&o, "--columns", "seat1_sag,wheel2_tyre_load_ratio", &err), MODAL_OK);
+    assert_int_equal(set(&o, "--columns", "seat1_sag,bogus", &err), MODAL_EINPUT);
+
+    /* the columns: today's, then the named ride columns in table order */
+    assert_int_equal(set(&o, "--pareto", "head_aw_max,max:seat_pct_max", &err), MODAL_OK);
+    sweep_choice ch;
+    assert_int_equal(sweep_choice_init(&ch, &o, &err), MODAL_OK);
+    assert_int_equal(ch.ncols, 15 + 4);
+    assert_string_equal(modal_sweep_criterion_name(ch.cols[14]), "head_aw_mean");
+    assert_string_equal(modal_sweep_criterion_name(ch.cols[15]), "seat_pct_max");
+    assert_string_equal(modal_sweep_criterion_name(ch.cols[16]), "seat_travel_rms_max");
+    assert_string_equal(modal_sweep_criterion_name(ch.cols[17]), "wheel2_tyre_load_ratio");
+    assert_string_equal(modal_sweep_criterion_name(ch.cols[18]), "seat1_sag");
+    assert_int_equal(ch.ride_figures, MODAL_RIDE_SEAT_PCT | MODAL_RIDE_TRAVEL | MODAL_RIDE_TYRE |
+                                      MODAL_RIDE_STATIC);
+    /* a criterion that is not a column of this run */
+    assert_int_equal(set(&o, "--subject-to", "head_acc_peak<=5", &err), MODAL_OK);
+    assert_int_equal(sweep_choice_init(&ch, &o, &err), MODAL_EINPUT);
+    assert_non_null(strstr(err.msg, "--subject-to head_acc_peak needs --with-step"));
+    cli_opts_free(&o);
+
+    cli_opts_init(&o, CLI_SWEEP_OPTS | CLI_CHOICE_OPTS);
+    assert_int_equal(sweep_choice_init(&ch, &o, &err), MODAL_OK);
+    assert_int_equal(ch.ncols, 15);
+    assert_int_equal(ch.ride_figures, 0);
+    assert_int_equal(set(&o, "--columns", "all", &err), MODAL_OK);
+    assert_int_equal(sweep_choice_init(&ch, &o, &err), MODAL_OK);
+    assert_int_equal(ch.ncols, (size_t)modal_sweep_ncriteria() - 1); /* no step run */
+    cli_opts_free(&o);
+}
+
+/* Values as written and the edge of a range. */
+static void test_choice_rows(void **state)
+{
+    (void)state;
+    assert_true(sweep_round(0.01000000000001) == 0.01);
+    assert_true(sweep_round(1.0 / 3.0) == 0.3333333333);
+    assert_true(isnan(sweep_round(NAN)));
+    assert_int_equal(sweep_edge(1.0, 1.0, 3.0), -1);
+    assert_int_equal(sweep_edge(3.0, 1.0, 3.0), 1);
+    assert_int_equal(sweep_edge(2.0, 1.0, 3.0), 0);
+    assert_int_equal(sweep_edge(2.0, 2.0, 2.0), 0); /* one value is no range */
+    cli_opts o;
+    modal_error err;
+    cli_opts_init(&o, CLI_SWEEP_OPTS | CLI_CHOICE_OPTS);
+    assert_int_equal(set(&o, "--subject-to", "seat_travel_rms_max<=0.01", &err), MODAL_OK);
+    assert_int_equal(set(&o, "--subject-to", "f_seat_hz>=2", &err), MODAL_OK);
+    sweep_choice ch;
+    assert_int_equal(sweep_choice_init(&ch, &o, &err), MODAL_OK);
+    sweep_tally t;
+    memset(&t, 0, sizeof t);
+    const char keys[1][SWEEP_KEYTEXT] = {"seat.stiffness=1"};
+    const double rows[4][2] = {{0.02, 3.0}, {0.011, 1.9}, {0.0125, 2.5}, {0.01, 2.0}};
+    int feasible[4];
+    for (size_t r = 0; r < 4; r++)
+        feasible[r] = sweep_tally_row(&t, &ch, r, rows[r], keys, 1);
+    assert_true(!feasible[0] && !feasible[1] && !feasible[2] && feasible[3]); /* bound met */
+    assert_int_equal(t.feasible, 1);
+    assert_int_equal(t.met[0], 1);
+    assert_int_equal(t.met[1], 3);
+    /* row 1 misses by 10% and 5%: its largest (10%) is the smallest */
+    assert_int_equal(t.closest, 1);
+    assert_int_equal(t.closest_cons, 0);
+    assert_close(t.closest_violation, 0.1, 1e-12);
+    cli_opts_free(&o);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -304,6 +415,8 @@ int main(void)
         cmocka_unit_test(test_shard_parse),
         cmocka_unit_test(test_sweep_options),
         cmocka_unit_test(test_band_rules),
+        cmocka_unit_test(test_choice_options),
+        cmocka_unit_test(test_choice_rows),
         cmocka_unit_test(test_speeds),
         cmocka_unit_test(test_criterion),
         cmocka_unit_test(test_index_list),

@@ -327,7 +327,7 @@ static void test_modal_equals_direct_badly_scaled(void **state)
         const char *names[16];
         size_t nout = modal_model_named_outputs(m, dof, names, 16);
         double complex Hm[41 * 16], Hd[41 * 16];
-        modal_frf_spec spec = {dof, nout, MODAL_ROAD_SAME, MODAL_DISP, NULL};
+        modal_frf_spec spec = {dof, nout, MODAL_ROAD_SAME, MODAL_DISP, NULL, NULL};
         run(modal_frf_modal, m, md, &spec, f, 41, Hm);
         run(direct_fn, m, md, &spec, f, 41, Hd);
         double scale = 0.0;

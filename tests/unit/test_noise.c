@@ -64,7 +64,7 @@ static void test_paper_frequency_response(void **state)
     assert_int_equal(modal_frf_grid(MODAL_SPACING_LOG, 0.1, 200.0, 40, f, 40, &nf, NULL), MODAL_OK);
     double complex H[40 * 4];
     modal_frf_ws *ws = modal_frf_ws_create(m->n, 4);
-    modal_frf_spec spec = {dofs, 4, MODAL_ROAD_SAME, MODAL_DISP, m->road_delay};
+    modal_frf_spec spec = {dofs, 4, MODAL_ROAD_SAME, MODAL_DISP, m->road_delay, NULL};
     assert_int_equal(modal_frf_modal(m, md, &spec, f, nf, H, ws, NULL), MODAL_OK);
     for (size_t k = 0; k < nf; k++) {
         double roll = cabs(H[4 * k]), pitch = cabs(H[4 * k + 1]);

@@ -375,6 +375,33 @@ static void test_subsets_and_empty_seat(void **st)
     modal_model_destroy(m);
 }
 
+/* The statics alone: the same sags and static loads as a full call, every
+ * response figure NaN. */
+static void test_statics_alone(void **st)
+{
+    (void)st;
+    modal_model *m = test_model(NULL);
+    modal_modes *md = modes_of(m);
+    modal_ride_opts o;
+    modal_ride_opts_default(&o);
+    modal_ride_result all, sub;
+    ride(m, md, &o, 20.0, &all);
+    o.figures = MODAL_RIDE_STATIC;
+    ride(m, md, &o, 20.0, &sub);
+    for (int a = 0; a < MODAL_NSEATS; a++) {
+        assert_true(sub.seat[a].sag > 0.0 && sub.seat[a].sag == all.seat[a].sag);
+        assert_true(isnan(sub.seat[a].aw_seat) && isnan(sub.seat[a].travel_rms));
+    }
+    for (int w = 0; w < MODAL_NWHEELS; w++) {
+        assert_true(sub.wheel[w].suspension_sag > 0.0 &&
+                    sub.wheel[w].suspension_sag == all.wheel[w].suspension_sag);
+        assert_true(sub.wheel[w].tyre_load == all.wheel[w].tyre_load);
+        assert_true(isnan(sub.wheel[w].suspension_rms) && isnan(sub.wheel[w].tyre_load_ratio));
+    }
+    modal_modes_destroy(md);
+    modal_model_destroy(m);
+}
+
 static void test_bad_options(void **st)
 {
     (void)st;
@@ -427,6 +454,7 @@ int main(void)
         cmocka_unit_test(test_a8_and_zone),
         cmocka_unit_test(test_exposure),
         cmocka_unit_test(test_subsets_and_empty_seat),
+        cmocka_unit_test(test_statics_alone),
         cmocka_unit_test(test_bad_options),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

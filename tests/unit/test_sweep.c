@@ -10,6 +10,7 @@
 #include "test_util.h"
 #include "modal/comfort.h"
 #include "modal/iso8608.h"
+#include "modal/ride.h"
 #include "modal/sweep.h"
 
 void openblas_set_num_threads(int num_threads);
@@ -275,6 +276,106 @@ static void test_evaluate_empty_seat_and_step(void **state)
     modal_params_destroy(p);
 }
 
+/* Which columns the options fill: the ride columns only with their
+ * figures, head_acc_peak only with the step run. */
+static void test_criteria_available(void **state)
+{
+    (void)state;
+    modal_sweep_opts o;
+    modal_sweep_opts_default(&o);
+    int travel = modal_sweep_criterion_lookup("seat_travel_rms_max");
+    int sag = modal_sweep_criterion_lookup("seat3_sag");
+    int step = modal_sweep_criterion_lookup("head_acc_peak");
+    assert_true(travel > step && sag > step); /* after today's columns */
+    assert_int_equal(modal_sweep_criterion_figures(travel), MODAL_RIDE_TRAVEL);
+    assert_int_equal(modal_sweep_criterion_figures(sag), MODAL_RIDE_STATIC);
+    assert_int_equal(modal_sweep_criterion_figures(modal_sweep_criterion_lookup("head_aw_max")),
+                     0);
+    assert_true(modal_sweep_criterion_available(&o, 0));
+    assert_false(modal_sweep_criterion_available(&o, step));
+    assert_false(modal_sweep_criterion_available(&o, travel));
+    o.ride_figures = MODAL_RIDE_TRAVEL;
+    o.with_step = 1;
+    assert_true(modal_sweep_criterion_available(&o, travel));
+    assert_true(modal_sweep_criterion_available(&o, step));
+    assert_false(modal_sweep_criterion_available(&o, sag));
+    assert_string_equal(modal_sweep_criterion_unit(travel), "m");
+    assert_string_equal(modal_sweep_criterion_unit(modal_sweep_criterion_lookup("seat1_pct")),
+                        "%");
+    assert_string_equal(modal_sweep_criterion_suggest("seat_travel_rms_mx"),
+                        "seat_travel_rms_max");
+    static const char *const contract[] = {
+        "seat1_av", "av_max", "seat4_pct", "seat_pct_max", "seat2_travel_rms",
+        "seat_travel_rms_max", "wheel3_suspension_rms", "suspension_rms_max",
+        "wheel1_tyre_load_ratio", "tyre_load_ratio_max", "seat1_sag", "seat_sag_max",
+        "suspension_sag_max"};
+    for (size_t k = 0; k < sizeof contract / sizeof contract[0]; k++)
+        assert_true(modal_sweep_criterion_lookup(contract[k]) > step);
+    o.ride_figures = 1u << 20;
+    modal_error err;
+    assert_int_equal(modal_sweep_opts_check(&o, &err), MODAL_EINPUT);
+}
+
+/* The ride columns are modal_ride_evaluate's figures, bit for bit, the
+ * maxima over the occupied seats; a sweep that does not ask leaves them NaN
+ * and its other columns the same bits. */
+static void test_evaluate_ride_columns(void **state)
+{
+    (void)state;
+    modal_params *p = modal_params_create();
+    modal_error err;
+    assert_int_equal(modal_params_assign(p, "seat.4.occupied=false", &err), MODAL_OK);
+    modal_sweep_opts o;
+    modal_sweep_opts_default(&o);
+    o.comfort.points = 513;
+    modal_sweep_result plain, r;
+    eval_params(p, &o, &plain);
+    assert_true(isnan(plain.travel_rms_max) && isnan(plain.sag[0]) && isnan(plain.av_max));
+    o.ride_figures = MODAL_RIDE_ALL;
+    eval_params(p, &o, &r);
+    assert_memory_equal(&plain.f_bounce_hz, &r.f_bounce_hz,
+                        (size_t)((char *)&r.head_acc_peak - (char *)&r.f_bounce_hz));
+
+    modal_model *m = modal_model_create(p, &err);
+    modal_modes *md = modal_modes_create(m, &err);
+    assert_non_null(md);
+    modal_ride_opts ro;
+    modal_ride_opts_default(&ro);
+    ro.points = 513;
+    modal_ride_ws *rws = modal_ride_ws_create(m->n, &ro);
+    modal_ride_result rr;
+    assert_int_equal(modal_ride_evaluate(m, md, modal_iso8608_class_gd("C"), 2.0, m->speed, &rr,
+                                         rws, &err), MODAL_OK);
+    double tmax = 0.0, smax = 0.0, ssmax = 0.0, lmax = 0.0;
+    for (int a = 0; a < 3; a++) {
+        assert_true(r.av[a] == rr.seat[a].av_total);
+        assert_true(r.seat_pct[a] == rr.seat[a].seat_pct);
+        assert_true(r.travel_rms[a] == rr.seat[a].travel_rms);
+        assert_true(r.sag[a] == rr.seat[a].sag && r.sag[a] > 0.0);
+        tmax = fmax(tmax, r.travel_rms[a]);
+        smax = fmax(smax, r.sag[a]);
+    }
+    assert_true(isnan(r.av[3]) && isnan(r.travel_rms[3]) && isnan(r.sag[3])); /* empty seat */
+    for (int w = 0; w < 4; w++) {
+        assert_true(r.suspension_rms[w] == rr.wheel[w].suspension_rms);
+        assert_true(r.tyre_load_ratio[w] == rr.wheel[w].tyre_load_ratio);
+        ssmax = fmax(ssmax, rr.wheel[w].suspension_sag);
+        lmax = fmax(lmax, r.tyre_load_ratio[w]);
+    }
+    assert_true(r.travel_rms_max == tmax && r.sag_max == smax);
+    assert_true(r.suspension_sag_max == ssmax && r.tyre_load_ratio_max == lmax);
+    /* the sags alone cost no response and give the same bits */
+    o.ride_figures = MODAL_RIDE_STATIC;
+    modal_sweep_result s;
+    eval_params(p, &o, &s);
+    assert_true(s.sag_max == r.sag_max && s.suspension_sag_max == r.suspension_sag_max);
+    assert_true(isnan(s.travel_rms_max));
+    modal_ride_ws_destroy(rws);
+    modal_modes_destroy(md);
+    modal_model_destroy(m);
+    modal_params_destroy(p);
+}
+
 /* ---- the pool ---------------------------------------------------------------- */
 
 typedef struct collect {
@@ -402,6 +503,8 @@ int main(void)
         cmocka_unit_test(test_criteria),
         cmocka_unit_test(test_evaluate_matches_modules),
         cmocka_unit_test(test_evaluate_empty_seat_and_step),
+        cmocka_unit_test(test_criteria_available),
+        cmocka_unit_test(test_evaluate_ride_columns),
         cmocka_unit_test(test_threads_identical_in_order),
         cmocka_unit_test(test_threads_reuse_slots),
         cmocka_unit_test(test_shards_union_is_full),
