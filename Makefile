@@ -82,7 +82,7 @@ SAN_BUILD := $(BUILD)/san
 SAN_OPT := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined
 
 .PHONY: all build lib deps run test unit cli-test install-test bench bench-option plots fuzz fuzz-bin fuzz-replay \
-    install uninstall clean FORCE
+    install uninstall clean readme-check readme-samples FORCE
 
 all: deps
 	@$(MAKE) --no-print-directory build
@@ -225,6 +225,15 @@ bench: deps
 
 plots: all
 	./$(BUILD)/modal plot all data/params.ini -o plots/out
+
+# The README's sample outputs (blocks marked <!-- sample: CMD -->) rerun
+# with the built modal: readme-check shows what differs (make test checks it
+# too, tests/cli/test_readme.sh), readme-samples rewrites them.
+readme-check: $(BUILD)/modal
+	@python3 tools/readme-samples.py --check --modal $(abspath $(BUILD)/modal) README.md
+
+readme-samples: $(BUILD)/modal
+	@python3 tools/readme-samples.py --write --modal $(abspath $(BUILD)/modal) README.md
 
 # Fuzzing: tests/fuzz/fuzz_<t>.c is one libFuzzer target per parser.
 # `make fuzz` builds them with clang (libFuzzer, ASan, UBSan) under
