@@ -18,7 +18,8 @@ A sample is a fenced block right after an HTML comment that holds the command:
   <!-- output: CMD -->   the block is what CMD prints, without the command;
   [keep=A..B,C..]        after "sample" or "output": only these lines of the
                          block (1-based, "C.." to the end, negative from the
-                         end), a line "..." where lines are left out;
+                         end), a line "..." where lines between them are
+                         left out;
   <!-- setup: SH -->     just before a sample: run first, in the same
                          directory, not shown (e.g. a parameter file to read).
 
@@ -148,12 +149,15 @@ def keep_lines(block, ranges):
         a = a + n + 1 if a < 0 else a
         b = n if b is None else (b + n + 1 if b < 0 else b)
         want.update(range(max(a, 1), min(b, n) + 1))
-    out = []
+    out, gap = [], False
     for k in range(1, n + 1):
-        if k in want:
-            out.append(block[k - 1])
-        elif not out or out[-1] != '...':
+        if k not in want:
+            gap = True
+            continue
+        if gap and out:
             out.append('...')
+        out.append(block[k - 1])
+        gap = False
     return out
 
 
@@ -230,7 +234,7 @@ def broken_links(lines):
             n = seen.get(s, 0)
             seen[s] = n + 1
             anchors.add(f'{s}-{n}' if n else s)
-    text = '\n'.join(lines)
+    text = re.sub(r'`[^`\n]*`', '', '\n'.join(lines))  # not in inline code
     return sorted({a for a in re.findall(r'\]\(#([^)\s]+)\)', text) if a not in anchors})
 
 
@@ -310,11 +314,10 @@ def main():
         print(f'not ok readme_links: no heading for #{", #".join(links)}' if links else 'ok readme_links')
     elif links:
         print(f'README.md: links to no heading: #{", #".join(links)}', file=sys.stderr)
-    bad += 1 if links else 0
     if not a.tap:
-        print(f'readme-samples: {len(samples) - bad + (1 if links else 0)} of {len(samples)} samples as the program writes them'
+        print(f'readme-samples: {len(samples) - bad} of {len(samples)} samples as the program writes them'
               + ('; make readme-samples rewrites them' if bad else ''), file=sys.stderr)
-    return 1 if bad else 0
+    return 1 if bad or links else 0
 
 
 if __name__ == '__main__':
