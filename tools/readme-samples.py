@@ -108,14 +108,14 @@ def find_samples(lines):
             setup = text
             continue
         if i >= len(lines) or not lines[i].strip().startswith('```'):
-            raise MarkerError(f'README line {lineno}: no ``` block right after the {kind} marker')
+            raise MarkerError(f'line {lineno}: no ``` block right after the {kind} marker')
         fence_indent = lines[i][:len(lines[i]) - len(lines[i].lstrip())]
         start = i + 1
         end = start
         while end < len(lines) and lines[end].strip() != '```':
             end += 1
         if end >= len(lines):
-            raise MarkerError(f'README line {lineno}: the block is not closed')
+            raise MarkerError(f'line {lineno}: the block is not closed')
         samples.append({'line': lineno, 'kind': kind, 'command': text, 'setup': setup,
                         'keep': parse_keep(opts), 'indent': fence_indent,
                         'start': start, 'end': end})
@@ -172,7 +172,7 @@ def generate(s, root, modal):
         if s['setup']:
             rc, out = run(s['setup'], d, env)
             if rc != 0:
-                raise MarkerError(f"README line {s['line']}: setup failed ({rc}): {out.strip()}")
+                raise MarkerError(f"line {s['line']}: setup failed ({rc}): {out.strip()}")
         block = []
         for cmd in commands(s['command']):
             if s['kind'] == 'sample':
@@ -307,13 +307,13 @@ def main():
             print(f'not ok {name}: README differs from the program ({what}); first change: {change.strip()}'
                   ' (make readme-samples rewrites it)')
         else:
-            print(f"README.md line {s['line']}: {what}: differs from the program:", file=sys.stderr)
+            print(f"{os.path.basename(readme)} line {s['line']}: {what}: differs from the program:", file=sys.stderr)
             print('\n'.join(s['diff']), file=sys.stderr)
     links = broken_links(lines)
     if a.tap:
         print(f'not ok readme_links: no heading for #{", #".join(links)}' if links else 'ok readme_links')
     elif links:
-        print(f'README.md: links to no heading: #{", #".join(links)}', file=sys.stderr)
+        print(f'{os.path.basename(readme)}: links to no heading: #{", #".join(links)}', file=sys.stderr)
     if not a.tap:
         print(f'readme-samples: {len(samples) - bad} of {len(samples)} samples as the program writes them'
               + ('; make readme-samples rewrites them' if bad else ''), file=sys.stderr)
