@@ -33,8 +33,8 @@ terminal shows them; trailing blanks are dropped.
     readme-samples.py --check [--tap] [--modal BIN] [README]
         exit 1 and a diff naming each sample that differs from the program
         (numbers compared to a relative 1e-6, so the last of 10 digits may
-        differ between machines), and every link to a heading (](#...))
-        that leads to none; --tap: one "ok"/"not ok" line per sample,
+        differ between machines), every link to a heading (](#...))
+        that leads to none, and the layout tree against the files; --tap: one "ok"/"not ok" line per sample,
         as the command-line tests print.
     readme-samples.py --write [--modal BIN] [README]
         rewrite every sample block from the program.
@@ -238,6 +238,43 @@ def broken_links(lines):
     return sorted({a for a in re.findall(r'\]\(#([^)\s]+)\)', text) if a not in anchors})
 
 
+LAYOUT_INTRO = 'One line per folder (and its key files) with its role:'
+
+
+def layout_problems(lines, root):
+    """The layout tree (the block after LAYOUT_INTRO) against the files:
+    every name it gives exists, and every C file of lib/ and src/ is named
+    (by name or pattern).  A line that starts in the first column names a
+    path from the root; one indented by two spaces, names (before the first
+    two blanks) in the folder above it."""
+    import fnmatch
+    import glob
+    try:
+        start = lines.index(LAYOUT_INTRO) + 2
+    except ValueError:
+        return ['no layout tree (the line "' + LAYOUT_INTRO + '")']
+    problems, named, folder = [], {}, ''
+    for line in lines[start + 1:]:
+        if line.strip().startswith('```'):
+            break
+        if not line.strip() or line.startswith('   '):
+            continue
+        sub = line.startswith('  ')
+        names = re.split(r'\s{2,}', line.strip())[0].split(' ')
+        if not sub:
+            folder = names[0] if names[0].endswith('/') else ''
+        for n in names:
+            path = os.path.join(folder, n) if sub else n
+            if not glob.glob(os.path.join(root, path)):
+                problems.append(f'{path} is not in the tree')
+            named.setdefault(os.path.dirname(path.rstrip('/')), []).append(os.path.basename(path.rstrip('/')))
+    for d in ('lib', 'src'):
+        for f in sorted(os.listdir(os.path.join(root, d))):
+            if f.endswith('.c') and not any(fnmatch.fnmatch(f, pat) for pat in named.get(d, [])):
+                problems.append(f'{d}/{f} is not in the layout tree')
+    return problems
+
+
 def first_line(cmd):
     c = cmd.split('\n')[0]
     return c if len(c) <= 70 else c[:67] + '...'
@@ -314,10 +351,15 @@ def main():
         print(f'not ok readme_links: no heading for #{", #".join(links)}' if links else 'ok readme_links')
     elif links:
         print(f'{os.path.basename(readme)}: links to no heading: #{", #".join(links)}', file=sys.stderr)
+    layout = layout_problems(lines, root)
+    if a.tap:
+        print(f'not ok readme_layout: {"; ".join(layout)}' if layout else 'ok readme_layout')
+    elif layout:
+        print(f'{os.path.basename(readme)}: layout tree: {"; ".join(layout)}', file=sys.stderr)
     if not a.tap:
         print(f'readme-samples: {len(samples) - bad} of {len(samples)} samples as the program writes them'
               + ('; make readme-samples rewrites them' if bad else ''), file=sys.stderr)
-    return 1 if bad or links else 0
+    return 1 if bad or links or layout else 0
 
 
 if __name__ == '__main__':
