@@ -16,6 +16,8 @@ A sample is a fenced block right after an HTML comment that holds the command:
                          several lines of commands make a transcript, each
                          command followed by its output;
   <!-- output: CMD -->   the block is what CMD prints, without the command;
+  <!-- table: CMD -->    no block: the lines up to the next blank line (a
+                         Markdown table) are what CMD prints;
   [keep=A..B,C..]        after "sample" or "output": only these lines of the
                          block (1-based, "C.." to the end, negative from the
                          end), a line "..." where lines between them are
@@ -49,7 +51,7 @@ import subprocess
 import sys
 import tempfile
 
-MARK = re.compile(r'^(\s*)<!-- (sample|output|setup)(\[[^\]]*\])?: ?(.*)$')
+MARK = re.compile(r'^(\s*)<!-- (sample|output|table|setup)(\[[^\]]*\])?: ?(.*)$')
 NUMBER = re.compile(r'[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?')
 TIMEOUT = 300
 
@@ -106,6 +108,18 @@ def find_samples(lines):
         text = '\n'.join(l[len(indent):] if l.startswith(indent) else l for l in text.split('\n'))
         if kind == 'setup':
             setup = text
+            continue
+        if kind == 'table':
+            # a Markdown table: the lines up to the next blank one
+            end = i
+            while end < len(lines) and lines[end].strip():
+                end += 1
+            if end == i:
+                raise MarkerError(f'line {lineno}: no table right after the table marker')
+            samples.append({'line': lineno, 'kind': kind, 'command': text, 'setup': setup,
+                            'keep': parse_keep(opts), 'indent': indent, 'start': i, 'end': end})
+            setup = None
+            i = end
             continue
         if i >= len(lines) or not lines[i].strip().startswith('```'):
             raise MarkerError(f'line {lineno}: no ``` block right after the {kind} marker')
