@@ -35,9 +35,10 @@ terminal shows them; trailing blanks are dropped.
     readme-samples.py --check [--tap] [--modal BIN] [README]
         exit 1 and a diff naming each sample that differs from the program
         (numbers compared to a relative 1e-6, so the last of 10 digits may
-        differ between machines), every link to a heading (](#...))
-        that leads to none, and the layout tree against the files; --tap: one "ok"/"not ok" line per sample,
-        as the command-line tests print.
+        differ between machines); also every link to a heading (](#...))
+        that leads to none, and the layout tree of "Layout and tests"
+        against the files.  --tap: one "ok"/"not ok" line per check, as
+        the command-line tests print.
     readme-samples.py --write [--modal BIN] [README]
         rewrite every sample block from the program.
 Exit status 2 for a marker without its block, or a setup that fails.
@@ -331,7 +332,6 @@ def main():
         ind = s['indent']
         cur = [l[len(ind):] if l.startswith(ind) else l.lstrip() for l in lines[s['start']:s['end']]]
         cur = [l.rstrip() for l in cur]
-        name = f"readme_sample_line{s['line']}"
         if a.write:
             new[s['start']:s['end']] = [(ind + l).rstrip() if l else '' for l in block]
             continue
