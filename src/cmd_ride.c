@@ -10,10 +10,12 @@
 #include <string.h>
 
 #include "cli.h"
+#include "cli_notes.h"
 #include "cmds.h"
 #include "modal/comfort.h"
 #include "modal/frf.h"
 #include "modal/iso8608.h"
+#include "modal/noise.h"
 #include "modal/ride.h"
 
 const char cmd_ride_usage[] =
@@ -247,6 +249,39 @@ static int compute(const modal_model *m, const modal_modes *md, const cli_opts *
     return st;
 }
 
+/* The noise floor (modal/noise.h): a seat's roll or pitch a_w below 1e-8
+ * of the largest a_w of the ride (rotations and translations through the
+ * body's arm: the roll of a car symmetric left to right on one profile)
+ * is written as 0; a note says so. */
+static void noise_floor(const modal_model *m, modal_ride_result *r, cli_notes *nt)
+{
+    double trans = 0.0, rot = 0.0, st, sr;
+    for (int a = 0; a < MODAL_NSEATS; a++) {
+        const modal_ride_seat *s = &r->seat[a];
+        if (!s->occupied)
+            continue;
+        trans = fmax(trans, fmax(s->aw_seat, fmax(s->aw_head, s->aw_floor)));
+        rot = fmax(rot, fmax(s->aw_rx, s->aw_ry));
+    }
+    modal_noise_scales(trans, rot, modal_noise_arm(m), &st, &sr);
+    for (int k = 0; k < 2; k++) {
+        char what[96];
+        int hit = 0;
+        for (int a = 0; a < MODAL_NSEATS; a++) {
+            double *v = k ? &r->seat[a].aw_ry : &r->seat[a].aw_rx;
+            if (r->seat[a].occupied && *v != 0.0 && modal_noise_below(*v, sr)) {
+                *v = 0.0;
+                hit++;
+            }
+        }
+        snprintf(what, sizeof what, "%s a_w (We) at %d seat%s", k ? "pitch" : "roll", hit,
+                 hit == 1 ? "" : "s");
+        if (hit)
+            cli_notes_noise(nt, what, "the largest a_w of the ride (a rotation times the "
+                                      "body's arm)");
+    }
+}
+
 /* ---- text ---------------------------------------------------------------------- */
 
 static void exposure_text(char *buf, size_t cap, double T)
@@ -291,15 +326,39 @@ static void figure(FILE *f, const char *label, double v, const char *fmtv, const
         fprintf(f, " %s\n", unit);
 }
 
-static void seat_text(FILE *f, int a, const modal_ride_seat *s)
+/* Location KIND (seat, head, floor, wheel) N is asked for (--locations). */
+static int loc_wanted(const ride_cli *rc, const char *kind, int n)
 {
+    if (!rc->locations)
+        return 1;
+    char loc[16];
+    snprintf(loc, sizeof loc, "%s%d", kind, n);
+    for (size_t i = 0; i < rc->nloc; i++)
+        if (strcmp(rc->loc[i], loc) == 0)
+            return 1;
+    return 0;
+}
+
+/* An occupant's block: the figures of the locations asked for (--locations
+ * head1 prints the head's line only); nothing if none is. */
+static void seat_text(FILE *f, int a, const modal_ride_seat *s, const ride_cli *rc)
+{
+    int ws = loc_wanted(rc, "seat", a), wh = loc_wanted(rc, "head", a);
+    int wf = loc_wanted(rc, "floor", a);
+    if (!ws && !wh && !wf)
+        return;
     char lab[96], lab2[96], z[160], vz[96];
     fprintf(f, "\noccupant %d (seat %d, %s)\n", a, a, position[a - 1]);
     fprintf(f, "  comfort (ISO 2631-1 8.2, Annex C)\n");
-    figure(f, "seat a_w,z (Wk)", s->aw_seat, "%10.4f", "m/s^2",
-           modal_comfort_label(s->aw_seat, lab, sizeof lab));
-    figure(f, "head a_w,z (Wk)", s->aw_head, "%10.4f", "m/s^2", NULL);
-    figure(f, "floor a_w,z (Wk, feet)", s->aw_floor, "%10.4f", "m/s^2", NULL);
+    if (ws)
+        figure(f, "seat a_w,z (Wk)", s->aw_seat, "%10.4f", "m/s^2",
+               modal_comfort_label(s->aw_seat, lab, sizeof lab));
+    if (wh)
+        figure(f, "head a_w,z (Wk)", s->aw_head, "%10.4f", "m/s^2", NULL);
+    if (wf)
+        figure(f, "floor a_w,z (Wk, feet)", s->aw_floor, "%10.4f", "m/s^2", NULL);
+    if (!ws)
+        return;
     figure(f, "roll a_w,rx (We)", s->aw_rx, "%10.4f", "rad/s^2", NULL);
     figure(f, "pitch a_w,ry (We)", s->aw_ry, "%10.4f", "rad/s^2", NULL);
     figure(f, "total value a_v", s->av_total, "%10.4f", "m/s^2",
@@ -329,7 +388,8 @@ static void cell(FILE *f, double v, const char *fmtv, int width)
 }
 
 static void write_text(FILE *f, const modal_model *m, const cli_opts *o,
-                       const modal_ride_result *r, const char *src)
+                       const modal_ride_result *r, const ride_cli *rc, const cli_notes *nt,
+                       const char *src)
 {
     char T[32];
     exposure_text(T, sizeof T, r->exposure_s);
@@ -340,15 +400,21 @@ static void write_text(FILE *f, const modal_model *m, const cli_opts *o,
     int any = 0;
     for (int a = 1; a <= MODAL_NSEATS; a++)
         if (r->seat[a - 1].occupied) {
-            seat_text(f, a, &r->seat[a - 1]);
+            seat_text(f, a, &r->seat[a - 1], rc);
             any = 1;
         }
     if (!any)
         fprintf(f, "\nno occupied seat\n");
-    fprintf(f, "\nwheels           suspension r.m.s.  static sag  tyre load r.m.s.  static load"
-               "  ratio\n");
+    int wheels = 0;
+    for (int w = 1; w <= MODAL_NWHEELS; w++)
+        wheels |= loc_wanted(rc, "wheel", w);
+    if (wheels)
+        fprintf(f, "\nwheels           suspension r.m.s.  static sag  tyre load r.m.s.  "
+                   "static load  ratio\n");
     for (int w = 1; w <= MODAL_NWHEELS; w++) {
         const modal_ride_wheel *h = &r->wheel[w - 1];
+        if (!loc_wanted(rc, "wheel", w))
+            continue;
         fprintf(f, "  %d %-12s", w, position[w - 1]);
         cell(f, 1e3 * h->suspension_rms, " %*.2f", 14);
         fputs(" mm", f);
@@ -375,6 +441,7 @@ static void write_text(FILE *f, const modal_model *m, const cli_opts *o,
     if (nlow < 0.011)
         fprintf(f, "  MSDV reaches %.3g cycles/m (0.1 Hz at %g m/s): below 0.011 the road PSD is\n"
                    "  the class formula extrapolated beyond ISO 8608's range.\n", nlow, r->speed);
+    cli_notes_text(f, nt);
 }
 
 /* ---- CSV ------------------------------------------------------------------------ */
@@ -418,8 +485,10 @@ static double row_value(const struct row_def *d, const void *rec)
     return v;
 }
 
-static void write_csv(FILE *f, const modal_ride_result *r, const ride_cli *rc)
+static void write_csv(FILE *f, const modal_ride_result *r, const ride_cli *rc,
+                      const cli_notes *nt)
 {
+    cli_notes_csv(f, nt);
     fputs("quantity,location,value,unit\n", f);
     for (int pass = 0; pass < 2; pass++) /* the seats, then the wheels */
         for (int a = 1; a <= MODAL_NSEATS; a++) {
@@ -530,7 +599,8 @@ static json_t *road_json(const cli_opts *o)
     return r;
 }
 
-static int write_json(FILE *f, const cli_opts *o, const modal_ride_result *r, const char *src)
+static int write_json(FILE *f, const cli_opts *o, const modal_ride_result *r,
+                      const cli_notes *nt, const char *src)
 {
     json_t *root = json_object(), *seats = json_array(), *wheels = json_array();
     json_t *factors = json_object();
@@ -558,7 +628,8 @@ static int write_json(FILE *f, const cli_opts *o, const modal_ride_result *r, co
         json_array_append_new(wheels, wheel_json(w, &r->wheel[w - 1]));
     json_object_set_new(root, "seats", seats);
     json_object_set_new(root, "wheels", wheels);
-    int bad = json_dumpf(root, f, JSON_INDENT(1) | JSON_REAL_PRECISION(10)) != 0;
+    int bad = cli_notes_json(root, nt) != 0;
+    bad |= json_dumpf(root, f, JSON_INDENT(1) | JSON_REAL_PRECISION(10)) != 0;
     bad |= fputc('\n', f) == EOF;
     json_decref(root);
     return bad ? cli_fail(NULL, MODAL_EIO) : 0;
@@ -580,6 +651,7 @@ int cmd_ride(int argc, char **argv)
     modal_model *m = NULL;
     modal_modes *md = NULL;
     cli_output out = {0};
+    cli_notes notes = {0};
     modal_error err;
     modal_error_clear(&err);
     ride_options(&opts);
@@ -595,22 +667,25 @@ int cmd_ride(int argc, char **argv)
         int st = compute(m, md, &c.opts, &rcli, speed, &res, &err);
         if (st != MODAL_OK)
             rc = cli_fail(&err, st);
+        else
+            noise_floor(m, &res, &notes);
     }
     if (rc == 0)
         rc = cli_output_open(&out, c.opts.output);
     if (rc == 0) {
         const char *src = modal_params_source(c.params);
         if (c.opts.format == CLI_CSV)
-            write_csv(out.f, &res, &rcli);
+            write_csv(out.f, &res, &rcli, &notes);
         else if (c.opts.format == CLI_JSON)
-            rc = write_json(out.f, &c.opts, &res, src);
+            rc = write_json(out.f, &c.opts, &res, &notes, src);
         else
-            write_text(out.f, m, &c.opts, &res, src);
+            write_text(out.f, m, &c.opts, &res, &rcli, &notes, src);
         if (rc == 0)
             rc = cli_output_commit(&out);
         else
             cli_output_abort(&out);
     }
+    cli_notes_free(&notes);
     modal_modes_destroy(md);
     modal_model_destroy(m);
     cli_common_free(&c);

@@ -39,8 +39,8 @@ if check_ok report_paper report "$DATA/params.ini" --duration 2 --speeds 10:30:3
     grep -Eq "^\| $q \| [^|]+( \| [-+0-9.e]+){4} \|$" "$R/report.md" || bad="$bad $q"
   done
   [ -z "$bad" ] && ok report_ride_rows || notok report_ride_rows "no row for$bad"
-  [ -s "$R/ride.csv" ] && [ "$(head -1 "$R/ride.csv")" = "quantity,location,value,unit" ] \
-    && ok report_ride_csv || notok report_ride_csv "$(head -1 "$R/ride.csv" 2>&1)"
+  [ -s "$R/ride.csv" ] && [ "$(csv_head "$R/ride.csv")" = "quantity,location,value,unit" ] \
+    && ok report_ride_csv || notok report_ride_csv "$(csv_head "$R/ride.csv" 2>&1)"
   grep -q 'class C road at 20 m/s' "$R/report.md" && ok report_road_and_speed || notok report_road_and_speed "road/speed not named"
   grep -Eq '^\| head2 \|( [-+0-9.e]+ \|){8}$' "$R/report.md" &&
     ok report_step_table || notok report_step_table "no head2 step row"

@@ -29,20 +29,20 @@ def walk(p, v):
 walk("", json.load(open(sys.argv[1])))' "$1"
 }
 
-# ---- golden files: text, CSV, JSON (10 digits; 1e-6 relative, 1e-9 absolute
-# for the roll of the symmetric car, which is rounding noise) ----
+# ---- golden files: text, CSV, JSON (10 digits; 1e-6 relative; the roll of
+# the symmetric car is rounding noise, written as an exact 0 with a note) ----
 check_ok ride_text ride "$P"
 sed 's|^modal ride: [^,]*,|modal ride: PARAMS,|' "$T/out" >"$T/ride.txt"
 words "$T/ride.txt" >"$T/got.csv"; words "$FIX/ride_paper.txt" >"$T/want.csv"
-csv_compare ride_text_golden "$T/got.csv" "$T/want.csv" 1e-6 1e-9
+csv_compare ride_text_golden "$T/got.csv" "$T/want.csv" 1e-6 0
 check_ok ride_csv ride "$P" --format csv
 cp "$T/out" "$T/ride.csv"
-csv_compare ride_csv_golden "$T/ride.csv" "$FIX/ride_paper.csv" 1e-6 1e-9
+csv_compare ride_csv_golden "$T/ride.csv" "$FIX/ride_paper.csv" 1e-6 0
 check_ok ride_json ride "$P" --format json
 cp "$T/out" "$T/ride.json"
 flat "$T/ride.json" | sed 's|^.source,.*|.source,PARAMS|' >"$T/got.csv"
 flat "$FIX/ride_paper.json" >"$T/want.csv"
-csv_compare ride_json_golden "$T/got.csv" "$T/want.csv" 1e-6 1e-9
+csv_compare ride_json_golden "$T/got.csv" "$T/want.csv" 1e-6 0
 /usr/bin/python3 -c '
 import json, sys
 d = json.load(open(sys.argv[1]))
@@ -52,14 +52,14 @@ assert len(d["seats"]) == 4 and len(d["wheels"]) == 4 and d["seats"][1]["comfort
   && ok ride_json_version_units || notok ride_json_version_units "$(cat "$T/py")"
 
 # ---- the CSV contract ----
-[ "$(head -1 "$T/ride.csv")" = "quantity,location,value,unit" ] && ok ride_csv_header || notok ride_csv_header "$(head -1 "$T/ride.csv")"
-[ "$(awk 'END { print NR }' "$T/ride.csv")" -eq 61 ] && ok ride_csv_rows || notok ride_csv_rows "$(awk 'END { print NR }' "$T/ride.csv") lines"
-q=$(tail -n +2 "$T/ride.csv" | cut -d, -f1 | sort -u | tr '\n' ' ')
+[ "$(csv_head "$T/ride.csv")" = "quantity,location,value,unit" ] && ok ride_csv_header || notok ride_csv_header "$(csv_head "$T/ride.csv")"
+[ "$(csv_rows "$T/ride.csv")" -eq 60 ] && ok ride_csv_rows || notok ride_csv_rows "$(csv_rows "$T/ride.csv") rows"
+q=$(csv_data "$T/ride.csv" | tail -n +2 | cut -d, -f1 | sort -u | tr '\n' ' ')
 [ "$q" = "a8 av_total aw_rx aw_ry aw_z hgcz msdv seat_pct seat_travel_rms suspension_rms tyre_load_ratio tyre_load_rms vdv_est " ] \
   && ok ride_csv_quantities || notok ride_csv_quantities "$q"
-awk -F, 'NR > 1 { u[$1] = u[$1] == "" ? $4 : u[$1]; if (u[$1] != $4) exit 1 }
+csv_data "$T/ride.csv" | awk -F, 'NR > 1 { u[$1] = u[$1] == "" ? $4 : u[$1]; if (u[$1] != $4) exit 1 }
   END { exit !(u["aw_z"] == "m/s^2" && u["aw_rx"] == "rad/s^2" && u["seat_pct"] == "%" && u["vdv_est"] == "m/s^1.75" &&
-               u["msdv"] == "m/s^1.5" && u["seat_travel_rms"] == "m" && u["tyre_load_rms"] == "N" && u["tyre_load_ratio"] == "1") }' "$T/ride.csv" \
+               u["msdv"] == "m/s^1.5" && u["seat_travel_rms"] == "m" && u["tyre_load_rms"] == "N" && u["tyre_load_ratio"] == "1") }' \
   && ok ride_csv_units || notok ride_csv_units "inconsistent or wrong units"
 
 # ---- the figures against each other and against modal comfort ----
@@ -97,7 +97,7 @@ done && ok ride_text_content
 # ---- an empty seat has no rows; the wheels keep theirs ----
 check_ok ride_empty_seat ride "$P" --set seat.2.occupied=false --format csv
 awk -F, '$2 ~ /^(seat|head|floor)2$/ { exit 1 }' "$T/out" && [ "$(grep -c ',wheel' "$T/out")" -eq 12 ] \
-  && [ "$(awk 'END { print NR }' "$T/out")" -eq 49 ] && ok ride_empty_seat_rows || notok ride_empty_seat_rows "$(grep -c ',seat2\|,head2' "$T/out") rows of seat 2"
+  && [ "$(csv_rows "$T/out")" -eq 48 ] && ok ride_empty_seat_rows || notok ride_empty_seat_rows "$(grep -c ',seat2\|,head2' "$T/out") rows of seat 2"
 check_ok ride_empty_seat_json ride "$P" --set seat.2.occupied=false --format json
 /usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert [s["seat"] for s in d["seats"]]==[1,3,4]' "$T/out" \
   && ok ride_empty_seat_json_seats || notok ride_empty_seat_json_seats "seats"
@@ -106,13 +106,29 @@ grep -q 'occupant 2' "$T/out" && notok ride_empty_seat_text_none "occupant 2 pri
 
 # ---- the filters: what is computed and written ----
 check_ok ride_filter ride "$P" --format csv --quantities seat_pct,tyre_load_ratio --locations seat1,wheel3
-[ "$(tail -n +2 "$T/out" | cut -d, -f1,2 | tr '\n' ' ')" = "seat_pct,seat1 tyre_load_ratio,wheel3 " ] \
+[ "$(csv_data "$T/out" | tail -n +2 | cut -d, -f1,2 | tr '\n' ' ')" = "seat_pct,seat1 tyre_load_ratio,wheel3 " ] \
   && ok ride_filter_rows || notok ride_filter_rows "$(cat "$T/out")"
 near "$(rget "$T/out" seat_pct seat1)" "$(rget "$T/ride.csv" seat_pct seat1)" 1e-5 \
   && ok ride_filter_same_value || notok ride_filter_same_value "$(rget "$T/out" seat_pct seat1)"
 check_ok ride_filter_file ride "$P" --format csv --quantities aw_z --locations head4 -o "$T/f.csv"
 [ "$(cat "$T/f.csv")" = "quantity,location,value,unit
 aw_z,head4,$(rget "$T/ride.csv" aw_z head4),m/s^2" ] && ok ride_filter_file_content || notok ride_filter_file_content "$(cat "$T/f.csv")"
+
+# the text report shows the locations asked for, no others
+check_ok ride_filter_text ride "$P" --locations head1,wheel2
+grep -q 'head a_w,z (Wk)' "$T/out" && ! grep -q 'seat a_w,z\|occupant 2\|floor a_w\|SEAT %' "$T/out" \
+  && grep -q '^  2 rear left' "$T/out" && ! grep -q '^  [134] ' "$T/out" \
+  && ok ride_filter_text_rows || notok ride_filter_text_rows "$(cat "$T/out")"
+
+# ---- the noise floor: the roll of the symmetric car on one profile is an
+# exact 0 with a note in every format; a car made asymmetric keeps its roll ----
+[ "$(rget "$T/ride.csv" aw_rx seat1)" = 0 ] && grep -q '^# note: written as 0 at the noise floor.*roll a_w (We) at 4 seats' "$T/ride.csv" \
+  && grep -q '^note: written as 0 at the noise floor' "$T/ride.txt" \
+  && /usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["seats"][0]["aw_rx"] == 0 and any("roll a_w" in n for n in d["notes"])' "$T/ride.json" \
+  && ok ride_noise_roll_zero || notok ride_noise_roll_zero "$(rget "$T/ride.csv" aw_rx seat1)"
+check_ok ride_noise_asymmetric ride "$P" --format csv --set seat.1.stiffness=20000
+awk -v v="$(rget "$T/out" aw_rx seat1)" 'BEGIN { exit !(v > 1e-4) }' && ! grep -q '^# note' "$T/out" \
+  && ok ride_noise_asymmetric_roll || notok ride_noise_asymmetric_roll "aw_rx $(rget "$T/out" aw_rx seat1)"
 
 # ---- bad input: status 2, a message naming the argument, no output file ----
 check_fails ride_exposure_zero 2 "--exposure '0': expected a duration > 0" ride "$P" --exposure 0 -o "$T/bad.csv"
