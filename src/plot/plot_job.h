@@ -34,6 +34,8 @@ typedef struct cli_plot_job {
     double speed_value;       /* the speed used (m/s) */
     int have_modes;           /* DIR/modes.csv is written (once per job) */
     int db, phase;            /* --db, --phase: frf in dB, with the unwrapped phase */
+    int decimate;             /* the time series cut to what the pictures show
+                               * (plot_step: `modal report`) */
     char stdin_copy[64];      /* "-" (standard input): the commands run read this copy */
 } cli_plot_job;
 

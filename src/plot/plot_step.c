@@ -145,6 +145,82 @@ static double round_up(double t)
     return 10 * p;
 }
 
+/* Decimation for `modal report` (job->decimate): the pictures are drawn
+ * from PLOT_STEP_BUCKETS time buckets per panel width (a panel of
+ * step.png is about 370 pixels wide: a bucket is about a pixel), each
+ * written as two rows holding every column's smallest and largest value in
+ * the order they occur (5 digits, a tenth of a pixel), so peaks survive
+ * and move by at most one bucket in time.
+ * Buckets are zoom/N wide up to `zoom` (the axis of step.png) and
+ * duration/N beyond it (step_full.png). */
+#define PLOT_STEP_BUCKETS 300
+
+static void bucket_rows(FILE *f, const cli_csv *t, int ct, size_t r0, size_t r1)
+{
+    for (int pass = 0; pass < 2; pass++) {
+        fprintf(f, "%.9g", cli_csv_num(t, pass ? r1 - 1 : r0, ct));
+        for (size_t c = 0; c < t->ncol; c++) {
+            if ((int)c == ct)
+                continue;
+            size_t lo = r0, hi = r0;
+            for (size_t r = r0; r < r1; r++) {
+                double x = cli_csv_num(t, r, (int)c);
+                if (x < cli_csv_num(t, lo, (int)c))
+                    lo = r;
+                if (x > cli_csv_num(t, hi, (int)c))
+                    hi = r;
+            }
+            size_t first = lo < hi ? lo : hi, second = lo < hi ? hi : lo;
+            fprintf(f, ",%.5g", cli_csv_num(t, pass ? second : first, (int)c));
+        }
+        fputc('\n', f);
+        if (r1 - r0 == 1)
+            break;
+    }
+}
+
+/* Rewrite path (the CSV read into t, time in column ct) decimated; its
+ * comment lines (units) are kept and a note says what was done. */
+static int decimate_csv(const char *path, const cli_csv *t, int ct, double zoom,
+                        double duration)
+{
+    char line[8192];
+    cli_output o = {0};
+    FILE *in = fopen(path, "r");
+    if (!in)
+        return cli_usage_error("cannot read '%s'", path);
+    int rc = cli_output_open(&o, path);
+    if (rc != 0) {
+        fclose(in);
+        return rc;
+    }
+    while (fgets(line, sizeof line, in) && line[0] == '#')
+        fputs(line, o.f);
+    fclose(in);
+    fprintf(o.f, "# note: decimated for the pictures from %zu samples: per time bucket "
+                 "(%d per picture width) the smallest and largest value of every column, "
+                 "in the order they occur; the full run is what the command writes\n",
+            t->nrow, PLOT_STEP_BUCKETS);
+    for (size_t c = 0; c < t->ncol; c++)
+        fprintf(o.f, "%s%s", c ? "," : "", t->head[c]);
+    fputc('\n', o.f);
+    double w1 = (zoom > 0 ? zoom : duration) / PLOT_STEP_BUCKETS;
+    double w2 = duration / PLOT_STEP_BUCKETS;
+    size_t r0 = 0;
+    while (r0 < t->nrow) {
+        double t0 = cli_csv_num(t, r0, ct);
+        double w = zoom > 0 && t0 < zoom ? w1 : w2, end = t0 + w;
+        if (zoom > 0 && t0 < zoom && end > zoom)
+            end = zoom;
+        size_t r1 = r0 + 1;
+        while (r1 < t->nrow && cli_csv_num(t, r1, ct) < end)
+            r1++;
+        bucket_rows(o.f, t, ct, r0, r1);
+        r0 = r1;
+    }
+    return cli_output_commit(&o);
+}
+
 /* Seats and heads grouped by identity of their x, v and a: the
  * representatives and their legend entries for step.gp. */
 static void step_groups(cli_gpvars *v, const cli_csv *t, const char *present, const char *part,
@@ -197,6 +273,10 @@ int plot_step(cli_plot_job *job, int quiet)
     double settle = job->run_road ? -1 : settled_by(&t), zoom = 0;
     if (!job->tmax && settle > 0 && duration > 0 && round_up(1.25 * settle + 0.5) < duration)
         zoom = round_up(1.25 * settle + 0.5);
+    if (job->decimate && !job->data && duration > 0 &&
+        (rc = decimate_csv(csv, &t, cli_csv_col(&t, "time_s"), job->tmax ? job->tmax_value : zoom,
+                           duration)) != 0)
+        goto cleanup;
     for (int full = 0; full <= (zoom > 0); full++) {
         cli_gpvars v = { 0 };
         cli_gpvars_str(&v, "datafile", csv);

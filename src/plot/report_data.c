@@ -13,6 +13,27 @@
 const char *const report_step_keys[REPORT_STEP_FIELDS] = {
     "peak_x", "peak_x_time", "peak_v", "peak_v_time", "peak_a", "peak_a_time",
     "settling_time", "final_x"};
+const char *const report_comfort_keys[REPORT_COMFORT_FIELDS] = {
+    "aw", "mtvv", "vdv", "crest_factor", "mtvv_ratio", "msdv_wf"};
+
+static void read_comfort(const json_t *c, report_channel *ch)
+{
+    ch->have_comfort = json_is_object(c);
+    for (int k = 0; k < REPORT_COMFORT_FIELDS; k++)
+        ch->comfort[k] = ch->have_comfort ? cli_json_get_num(c, report_comfort_keys[k]) : NAN;
+    snprintf(ch->comfort_unit, sizeof ch->comfort_unit, "%s",
+             ch->have_comfort ? cli_json_get_str(c, "unit") : "");
+}
+
+static int read_notes(const json_t *list, report_step *s)
+{
+    for (size_t i = 0; i < json_array_size(list) && s->nnotes < REPORT_NOTES_MAX; i++) {
+        const char *t = json_string_value(json_array_get(list, i));
+        if (t && !(s->notes[s->nnotes++] = strdup(t)))
+            return -1;
+    }
+    return 0;
+}
 
 static int read_channels(const json_t *list, report_step *s)
 {
@@ -28,6 +49,7 @@ static int read_channels(const json_t *list, report_step *s)
         snprintf(ch->name, sizeof ch->name, "%s", cli_json_get_str(c, "name"));
         for (int k = 0; k < REPORT_STEP_FIELDS; k++)
             ch->value[k] = cli_json_get_num(c, report_step_keys[k]);
+        read_comfort(json_object_get(c, "comfort"), ch);
     }
     return 0;
 }
@@ -43,7 +65,8 @@ int report_step_read(const char *path, report_step *s)
     s->speed = cli_json_get_num(root, "speed");
     s->duration = cli_json_get_num(root, "duration");
     s->dt = cli_json_get_num(root, "dt");
-    if (read_channels(json_object_get(root, "channels"), s) != 0) {
+    if (read_channels(json_object_get(root, "channels"), s) != 0 ||
+        read_notes(json_object_get(root, "notes"), s) != 0) {
         fprintf(stderr, "modal: error: out of memory reading '%s'\n", path);
         rc = 1;
     } else if (s->nchannels == 0) {
@@ -60,6 +83,9 @@ void report_step_free(report_step *s)
 {
     free(s->channels);
     s->channels = NULL;
+    for (size_t k = 0; k < s->nnotes; k++)
+        free(s->notes[k]);
+    s->nnotes = 0;
     s->nchannels = 0;
 }
 

@@ -7,6 +7,8 @@
 #include <stddef.h>
 
 #define REPORT_STEP_FIELDS 8
+#define REPORT_COMFORT_FIELDS 6
+#define REPORT_NOTES_MAX 8
 
 /* One channel of `modal step --summary --format json`. */
 typedef struct report_channel {
@@ -14,6 +16,11 @@ typedef struct report_channel {
     /* peak_x, peak_x_time, peak_v, peak_v_time, peak_a, peak_a_time,
      * settling_time, final_x; NaN where absent */
     double value[REPORT_STEP_FIELDS];
+    /* time-domain comfort (`--comfort`): aw, mtvv, vdv, crest_factor,
+     * mtvv_ratio, msdv_wf; NaN where absent (msdv_wf: vertical channels) */
+    int have_comfort;
+    char comfort_unit[16];      /* "m/s^2" or "rad/s^2" */
+    double comfort[REPORT_COMFORT_FIELDS];
 } report_channel;
 
 typedef struct report_step {
@@ -21,10 +28,13 @@ typedef struct report_step {
     double speed, duration, dt; /* NaN if absent */
     report_channel *channels;   /* nchannels of them (malloc'd) */
     size_t nchannels;
+    char *notes[REPORT_NOTES_MAX]; /* the summary's "notes" (malloc'd) */
+    size_t nnotes;
 } report_step;
 
 /* The JSON keys of the channel fields, in order. */
 extern const char *const report_step_keys[REPORT_STEP_FIELDS];
+extern const char *const report_comfort_keys[REPORT_COMFORT_FIELDS];
 
 /* Read the summary at path.  0, or 1 after a message naming the file (not
  * readable, not JSON, no channel summaries). */

@@ -6,16 +6,52 @@
 #include <string.h>
 
 
+static void html_char(FILE *f, char c)
+{
+    switch (c) {
+    case '&': fputs("&amp;", f); break;
+    case '<': fputs("&lt;", f); break;
+    case '>': fputs("&gt;", f); break;
+    case '"': fputs("&quot;", f); break;
+    case '\'': fputs("&#39;", f); break;
+    default: fputc(c, f);
+    }
+}
+
+/* The length of an exponent after a unit's '^' ("2" of m/s^2, "1.75" of
+ * m/s^1.75), 0 if none. */
+static size_t exponent_len(const char *s, const char *start)
+{
+    if (s == start || !isalpha((unsigned char)s[-1]) || !isdigit((unsigned char)s[1]))
+        return 0;
+    size_t n = 1;
+    while (isdigit((unsigned char)s[n]) || (s[n] == '.' && isdigit((unsigned char)s[n + 1])))
+        n++;
+    return n - 1;
+}
+
+/* "a_w" and "a_v" as words: the symbols of ISO 2631-1. */
+static int symbol_at(const char *s, const char *start)
+{
+    return s[0] == 'a' && s[1] == '_' && (s[2] == 'w' || s[2] == 'v') &&
+           (s == start || !isalnum((unsigned char)s[-1])) && !isalnum((unsigned char)s[3]) &&
+           s[3] != '_';
+}
+
+/* Units with their exponents raised (m/s<sup>2</sup>) and a_w subscripted;
+ * everything else escaped. */
 static void html_text(FILE *f, const char *s)
 {
-    for (; *s; s++) {
-        switch (*s) {
-        case '&': fputs("&amp;", f); break;
-        case '<': fputs("&lt;", f); break;
-        case '>': fputs("&gt;", f); break;
-        case '"': fputs("&quot;", f); break;
-        case '\'': fputs("&#39;", f); break;
-        default: fputc(*s, f);
+    for (const char *p = s; *p; p++) {
+        size_t e = *p == '^' ? exponent_len(p, s) : 0;
+        if (e) {
+            fprintf(f, "<sup>%.*s</sup>", (int)e, p + 1);
+            p += e;
+        } else if (symbol_at(p, s)) {
+            fprintf(f, "a<sub>%c</sub>", p[2]);
+            p += 2;
+        } else {
+            html_char(f, *p);
         }
     }
 }
@@ -101,13 +137,13 @@ void doc_table_head(doc *d, const char *const *head, const char *align)
         fputs("| ", d->md);
         md_text(d->md, head[k]);
         fputc(' ', d->md);
-        fprintf(d->html, "<th class=\"%c\">", align[k]);
+        fprintf(d->html, "<th class=\"%c\">", align[k] == 'r' ? 'r' : 'l');
         html_text(d->html, head[k]);
         fputs("</th>", d->html);
     }
     fputs("|\n", d->md);
     for (size_t k = 0; k < n; k++)
-        fputs(align[k] == 'r' ? "| ---: " : "| :--- ", d->md);
+        fputs(align[k] == 'r' ? "| ---: " : "| :--- ", d->md); /* 'v' too */
     fputs("|\n", d->md);
     fputs("</tr></thead>\n<tbody>\n", d->html);
 }
@@ -120,7 +156,11 @@ void doc_table_row(doc *d, const char *const *cell, const char *align)
         fputs("| ", d->md);
         md_text(d->md, cell[k]);
         fputc(' ', d->md);
-        fprintf(d->html, "<td class=\"%c\">", align[k]);
+        if (align[k] == 'v') /* a verdict: coloured by its word */
+            fprintf(d->html, "<td class=\"l %s\">", !strcmp(cell[k], "pass") ? "pass"
+                                                    : !strcmp(cell[k], "fail") ? "fail" : "");
+        else
+            fprintf(d->html, "<td class=\"%c\">", align[k]);
         html_text(d->html, cell[k]);
         fputs("</td>", d->html);
     }
@@ -134,6 +174,7 @@ void doc_table_end(doc *d)
     fputs("</tbody>\n</table>\n", d->html);
 }
 
+/* Screen and print (A4, a page per section, tables and figures kept whole). */
 static const char html_style[] =
     "body{font-family:sans-serif;max-width:72em;margin:1em auto;padding:0 1em;"
     "color:#222;line-height:1.4}\n"
@@ -143,9 +184,16 @@ static const char html_style[] =
     "th,td{border:1px solid #ccc;padding:0.2em 0.6em}th{background:#eef3f8}\n"
     "td.r,th.r{text-align:right;font-variant-numeric:tabular-nums}td.l,th.l{text-align:left}\n"
     "tbody tr:nth-child(even){background:#f7f7f7}\n"
+    "td.pass{color:#1a7f37;font-weight:bold}td.fail{color:#c62828;font-weight:bold}\n"
+    "p.verdict{font-size:1.1em;font-weight:bold}p.note{font-size:0.85em;color:#444}\n"
     "figure{margin:1em 0}img{max-width:100%;border:1px solid #ddd}\n"
     "figcaption{font-size:0.85em;color:#555}p.files{font-size:0.85em}\n"
-    "nav{font-size:0.9em}\n";
+    "nav{font-size:0.9em}\n"
+    "@page{size:A4;margin:15mm}\n"
+    "@media print{body{max-width:none;margin:0;padding:0;font-size:10pt}nav{display:none}"
+    "h2{break-before:page;margin-top:0}h2#summary{break-before:auto}"
+    "h2,h3{break-after:avoid}table,figure,tr{break-inside:avoid}"
+    "a{color:inherit;text-decoration:none}img{border:none}}\n";
 
 void doc_begin(doc *d, const char *title)
 {
@@ -155,6 +203,15 @@ void doc_begin(doc *d, const char *title)
     fprintf(d->html, "</title>\n<style>\n%s</style>\n</head>\n<body>\n", html_style);
 }
 
+
+void doc_para_class(doc *d, const char *cls, const char *text)
+{
+    md_text(d->md, text);
+    fputs("\n\n", d->md);
+    fprintf(d->html, "<p class=\"%s\">", cls);
+    html_text(d->html, text);
+    fputs("</p>\n", d->html);
+}
 
 void doc_end(doc *d)
 {
