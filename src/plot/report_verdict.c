@@ -70,8 +70,9 @@ int report_targets_assign(report_targets_set *t, const char *arg)
     errno = 0;
     double v = strtod(eq + 1, &end);
     if (eq[1] == '\0' || *end != '\0' || errno == ERANGE || !isfinite(v) || !(v > 0))
-        return cli_usage_error("--target '%s': '%s' is not a positive number (%s, in %s)", arg,
-                               eq + 1, report_targets[k].name, report_targets[k].unit);
+        return cli_usage_error("--target '%s': '%s' is not a positive number (%s is in %s; "
+                               "targets: %s)",
+                               arg, eq + 1, report_targets[k].name, report_targets[k].unit, names);
     t->value[k] = v;
     t->given[k] = 1;
     return 0;
@@ -225,8 +226,8 @@ static void verdict_sentence(doc *d, const report_targets_set *t, const report_f
 }
 
 /* With a baseline: the largest relative change, and whether it is better. */
-static void change_sentence(doc *d, const report_figures *f, const report_figures *b,
-                            const char *base_name)
+static void change_sentence(doc *d, const report_targets_set *t, const report_figures *f,
+                            const report_figures *b, const char *base_name)
 {
     int bk = -1, bi = 0;
     double best = 0;
@@ -245,11 +246,20 @@ static void change_sentence(doc *d, const report_figures *f, const report_figure
     if (bk < 0) {
         snprintf(text, sizeof text, "Against the baseline %s: no figure to compare.", base_name);
     } else {
+        worst_case wb = find_worst(t, b);
+        int better = 0, worse = 0;
+        for (int k = 0; k < REPORT_NTARGETS; k++)
+            for (int i = 1; i <= MODAL_NSEATS; i++) {
+                better += f->value[k][i] < b->value[k][i];
+                worse += f->value[k][i] > b->value[k][i];
+            }
         change(c, sizeof c, f->value[bk][bi], b->value[bk][bi]);
         snprintf(text, sizeof text,
-                 "Against the baseline %s the largest change is the %s at %s %d: %s (%s; "
-                 "every figure here is better lower).",
-                 base_name, report_targets[bk].figure, report_targets[bk].wheel, bi, c,
+                 "Against the baseline %s (which misses %d of its %d targets): %d figures "
+                 "better, %d worse (lower is better for every figure); the largest change is "
+                 "the %s at %s %d: %s (%s).",
+                 base_name, wb.nfail, wb.nfig, better, worse, report_targets[bk].figure,
+                 report_targets[bk].wheel, bi, c,
                  f->value[bk][bi] < b->value[bk][bi] ? "better" : "worse");
     }
     doc_para(d, text);
@@ -265,7 +275,7 @@ void report_verdict_text(doc *d, const report_targets_set *t, const report_figur
 {
     verdict_sentence(d, t, f);
     if (base)
-        change_sentence(d, f, base, base_name);
+        change_sentence(d, t, f, base, base_name);
 }
 
 void report_verdict_table(doc *d, const report_targets_set *t, const report_figures *f,
