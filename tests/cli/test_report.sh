@@ -1,7 +1,10 @@
 #!/bin/sh
-# CLI tests of `modal report`: report.md and report.html with every section,
-# links and pictures only to files that exist (relative, no network), HTML
-# escaping, bad input.
+# CLI tests of `modal report`: report.md and report.html with every section
+# in the order summary, pictures, details, appendix; the verdict against the
+# targets (and a baseline) recomputed here from the commands' own CSV; links
+# and pictures only to files that exist (relative, no network); units and
+# print style of the HTML; nothing below the noise floor; the decimated time
+# series; a random-road run's comfort metrics; HTML escaping, bad input.
 . "$(dirname "$0")/lib.sh"
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 export MODAL_PLOTS="$ROOT/plots"
@@ -15,12 +18,84 @@ if check_ok report_paper report "$DATA/params.ini" --duration 2 --speeds 10:30:3
   grep -qx "$R/report.html" "$T/out" && ok report_lists_files || notok report_lists_files "$(cat "$T/out")"
   # every section, in both files
   missing=""
-  for s in 'Summary' 'Vehicle parameters' 'Modes' 'Body, seat and head modes' 'All modes' \
-           'Transmissibility road to seat and head' 'Comfort (ISO 2631-1)' 'Ride (ISO 2631-1)' 'Step run'; do
+  for s in 'Summary' 'Verdict' 'Targets' 'Pictures' 'Details' 'Appendix' 'Notes' \
+           'Vehicle parameters' 'Modes and energy' 'Body, seat and head modes' 'All modes' \
+           'Transmissibility road to seat and head' 'Comfort (ISO 2631-1)' 'Ride (ISO 2631-1)' \
+           'Step run: time response' 'Step run'; do
     grep -qxF -e "## $s" -e "### $s" "$R/report.md" || missing="$missing md:'$s'"
     grep -qF ">$s</h" "$R/report.html" || missing="$missing html:'$s'"
   done
   [ -z "$missing" ] && ok report_sections || notok report_sections "missing$missing"
+  # the order: summary and verdict, pictures, details, then the appendix with
+  # the parameters and every mode
+  order=$(grep -n -e '^## ' -e '^### Verdict$' -e '^### Vehicle parameters$' -e '^### All modes$' "$R/report.md" |
+          sed 's/^[0-9]*:#* //' | tr '\n' '|')
+  [ "$order" = "Summary|Verdict|Pictures|Details|Appendix|Vehicle parameters|All modes|" ] &&
+    ok report_section_order || notok report_section_order "$order"
+  # the verdict, recomputed from comfort.csv and ride.csv against the default
+  # targets: every row's value and pass/fail, the count and the worst case
+  csv_data "$R/comfort.csv" | awk -F, 'NR > 1 { print "c", $1, $2, $4 }' >"$T/fig"
+  csv_data "$R/ride.csv" | awk -F, 'NR > 1 { print "r", $2, $3, $1 }' >>"$T/fig"
+  awk -v md="$R/report.md" '
+    function row(fig, at, tgt, val, unit, extra,   r) {
+      r = sprintf("| %s | %s | \342\211\244 %s | %s | %s |%s", fig, at, tgt, sprintf("%.3g", val) unit,
+                  val <= tgt + 0 ? "pass" : "fail", extra)
+      want[++n] = r; nfig++; nfail += val > tgt + 0
+      if (val / tgt > worst) { worst = val / tgt; wfig = fig; wat = at }
+    }
+    $1 == "c" { split($2, p, /[0-9]/); i = substr($2, length($2))
+                if (p[1] == "seat") sa[i] = $3; else ha[i] = $3; lab[i] = lab[i] $4 }
+    $1 == "r" && $4 == "av_total" { av[substr($2, 5)] = $3 }
+    $1 == "r" && $4 == "seat_pct" { sp[substr($2, 5)] = $3 }
+    $1 == "r" && $4 == "seat_travel_rms" { st[substr($2, 5)] = $3 }
+    $1 == "r" && $4 == "tyre_load_ratio" { ty[substr($2, 6)] = $3 }
+    END {
+      worst = -1
+      for (i = 1; i <= 4; i++) if (i in sa) row("seat a\\_w", "seat " i, "0.5 m/s^2", sa[i], " m/s^2", "")
+      for (i = 1; i <= 4; i++) if (i in ha) row("head a\\_w", "seat " i, "0.63 m/s^2", ha[i], " m/s^2", "")
+      for (i = 1; i <= 4; i++) if (i in av) row("total value a\\_v", "seat " i, "0.8 m/s^2", av[i], " m/s^2", "")
+      for (i = 1; i <= 4; i++) if (i in sp) row("SEAT %", "seat " i, "100 %", sp[i], " %", "")
+      for (i = 1; i <= 4; i++) if (i in st) row("seat travel r.m.s.", "seat " i, "0.02 m", st[i], " m", "")
+      for (i = 1; i <= 4; i++) if (i in ty) row("tyre-load ratio", "wheel " i, "0.333", ty[i], "", "")
+      while ((getline line < md) > 0) have[line] = 1
+      for (k = 1; k <= n; k++) {
+        found = 0
+        for (l in have) if (index(l, want[k]) == 1) found = 1
+        if (!found) print "missing row: " want[k]
+      }
+      print "count", nfail, nfig; print "worst", wfig, wat
+    }' "$T/fig" >"$T/verdict"
+  if grep -q '^missing' "$T/verdict"; then notok report_verdict_rows "$(grep -m3 '^missing' "$T/verdict")"
+  else ok report_verdict_rows; fi
+  set -- $(grep '^count' "$T/verdict")
+  grep -q "^Verdict: $2 of $3 figures miss their targets" "$R/report.md" && [ "$2" -gt 0 ] &&
+    ok report_verdict_count || notok report_verdict_count "want $2 of $3: $(grep -m1 '^Verdict' "$R/report.md")"
+  w=$(sed -n 's/^worst //p' "$T/verdict" | sed 's/ seat / at seat /; s/ wheel / at wheel /')
+  grep '^Verdict' "$R/report.md" | grep -qF "worst case is the $w:" &&
+    ok report_verdict_worst || notok report_verdict_worst "want '$w': $(grep -m1 '^Verdict' "$R/report.md")"
+  # the HTML: units with raised exponents, a_w subscripted, the verdict
+  # coloured, a print style (A4, a page per section)
+  if grep -Eq '[a-z]\^[0-9]' "$R/report.html"; then
+    notok report_html_units "$(grep -Eo '.{20}[a-z]\^[0-9].{10}' "$R/report.html" | head -2)"
+  elif grep -q 'm/s<sup>2</sup>' "$R/report.html" && grep -q 'm/s<sup>1.75</sup>' "$R/report.html" &&
+       grep -q 'rad/s<sup>2</sup>' "$R/report.html" && grep -q 'a<sub>w</sub>' "$R/report.html"; then
+    ok report_html_units
+  else notok report_html_units "no m/s<sup>2</sup>, m/s<sup>1.75</sup>, rad/s<sup>2</sup> or a<sub>w</sub>"; fi
+  grep -q '<td class="l pass">pass</td>' "$R/report.html" && grep -q '<td class="l fail">fail</td>' "$R/report.html" &&
+    ok report_html_verdict_classes || notok report_html_verdict_classes "no pass/fail cells"
+  grep -q '@page{size:A4' "$R/report.html" && grep -q '@media print{' "$R/report.html" &&
+    grep -q 'h2{break-before:page' "$R/report.html" &&
+    ok report_print_style || notok report_print_style "no A4 print style with page breaks"
+  # nothing below the noise floor of its channel: the paper's car gives the
+  # roll at seats as rounding noise (1e-14) in `modal ride`; the report shows
+  # 0 and says so once, in the notes
+  if grep -Eq '[0-9]e-(0?9|[1-9][0-9])' "$R/report.md"; then
+    notok report_noise_floor "$(grep -Eo '[^ ]*[0-9]e-(0?9|[1-9][0-9])' "$R/report.md" | head -3)"
+  elif csv_data "$R/ride.csv" | grep -Eq '^aw_rx,seat1,[-0-9.]+e-1[0-9]' &&
+       grep -Eq '^\| aw\\_rx at seat \| rad/s\^2 \| 0 \| 0 \| 0 \| 0 \|$' "$R/report.md" &&
+       grep -q '^Ride table: written as 0 at the noise floor' "$R/report.md"; then
+    ok report_noise_floor
+  else notok report_noise_floor "aw_rx of ride.csv not shown as 0 with its note: $(grep 'aw\\_rx' "$R/report.md")"; fi
   # the content: parameters, modes, ISO labels for every seat and head, step peaks
   grep -q '| seat.stiffness | 15000 | N/m |' "$R/report.md" && ok report_parameter_table || notok report_parameter_table "no seat.stiffness row"
   n=$(grep -c '^| [0-9][0-9]* | ' "$R/report.md")
@@ -99,4 +174,109 @@ else notok report_no_gnuplot "status $RC; $(head -c 200 "$T/err")"; fi
 # a report with a sweep: the sweep's best option is in the report, not on stderr
 if check_ok report_sweep_quiet report "$DATA/params.ini" --duration 1 --vary seat.stiffness=10000:20000:3 -o "$T/repsw"; then
   [ -s "$T/err" ] && notok report_sweep_no_stderr "stderr: $(head -c 300 "$T/err")" || ok report_sweep_no_stderr
+fi
+
+# --target: a given target changes the table, the verdict and says "given";
+# a bad one is refused before any work, naming --target and the valid names
+if check_ok report_target report "$DATA/params.ini" --target seat_aw=0.45 --target tyre_load_ratio=0.2 \
+     --duration 1 --speeds 10:20:2 -o "$T/tgt"; then
+  grep -q '^| seat a\\_w | seat 1 | ≤ 0.45 m/s^2 | 0.444 m/s^2 | pass |' "$T/tgt/report.md" &&
+    grep -q '^| tyre-load ratio | wheel 1 | ≤ 0.2 | 0.213 | fail |' "$T/tgt/report.md" &&
+    grep -q '^| seat\\_aw | seat a\\_w | 0.45 m/s^2 | given |' "$T/tgt/report.md" &&
+    grep -q '^| head\\_aw | head a\\_w | 0.63 m/s^2 | default |' "$T/tgt/report.md" &&
+    grep -q '^Verdict: 12 of 24 figures miss their targets' "$T/tgt/report.md" &&
+    ok report_target_applied || notok report_target_applied "$(grep -m1 '^Verdict' "$T/tgt/report.md")"
+fi
+names='seat_aw, head_aw, av_total, seat_pct, seat_travel, tyre_load_ratio'
+check_fails report_target_unknown 2 "--target 'seat_a=1': unknown target 'seat_a' \\(expected one of $names\\)" \
+  report "$DATA/params.ini" --target seat_a=1 -o "$T/badt"
+check_fails report_target_not_number 2 "--target 'seat_aw=0.5x': '0.5x' is not a positive number .*targets: $names" \
+  report "$DATA/params.ini" --target seat_aw=0.5x -o "$T/badt"
+check_fails report_target_negative 2 "--target 'head_aw=-1': '-1' is not a positive number" \
+  report "$DATA/params.ini" --target head_aw=-1 -o "$T/badt"
+check_fails report_target_no_equals 2 "--target 'seat_aw': expected NAME=VALUE, NAME one of $names" \
+  report "$DATA/params.ini" --target seat_aw -o "$T/badt"
+check_fails report_target_no_value 2 "--target needs a value" report "$DATA/params.ini" -o "$T/badt" --target
+check_fails report_target_hint 2 "did you mean '--target'" report "$DATA/params.ini" --traget seat_aw=1 -o "$T/badt"
+check_no_file report_bad_target_no_report "$T/badt/report.html"
+
+# --baseline: a softer seat as the baseline; the change in % recomputed from
+# the two designs' own `modal comfort` and `modal ride`
+sed 's/^stiffness = 15000 /stiffness = 8000 /' "$DATA/params.ini" >"$T/soft.ini"
+if ! grep -q '^stiffness = 8000 ' "$T/soft.ini"; then notok report_baseline "seat stiffness not found in params.ini"
+elif check_ok report_baseline report "$DATA/params.ini" --baseline "$T/soft.ini" --duration 1 --speeds 10:20:2 -o "$T/base"; then
+  "$MODAL" comfort "$DATA/params.ini" --road C --format csv -o "$T/c_this.csv" &&
+  "$MODAL" comfort "$T/soft.ini" --road C --format csv -o "$T/c_base.csv" &&
+  "$MODAL" ride "$DATA/params.ini" --road C --format csv -o "$T/r_this.csv" &&
+  "$MODAL" ride "$T/soft.ini" --road C --format csv -o "$T/r_base.csv" || notok report_baseline_inputs "a command failed"
+  bad=""
+  for i in 1 2 3 4; do
+    this=$(csv_data "$T/c_this.csv" | awk -F, -v l="seat$i" '$1 == l { print $2 }')
+    base=$(csv_data "$T/c_base.csv" | awk -F, -v l="seat$i" '$1 == l { print $2 }')
+    want=$(awk -v a="$this" -v b="$base" 'BEGIN { printf "| seat a\\_w | seat %d | \342\211\244 0.5 m/s^2 | %.3g m/s^2 | %.3g m/s^2 | %+.1f %% | %s | %s |\n", '"$i"', b, a, 100 * (a - b) / b, b <= 0.5 ? "pass" : "fail", a <= 0.5 ? "pass" : "fail" }')
+    grep -qxF -- "$want" "$T/base/report.md" || bad="$bad [$want]"
+    this=$(csv_data "$T/r_this.csv" | awk -F, -v l="seat$i" '$1 == "seat_travel_rms" && $2 == l { print $3 }')
+    base=$(csv_data "$T/r_base.csv" | awk -F, -v l="seat$i" '$1 == "seat_travel_rms" && $2 == l { print $3 }')
+    want=$(awk -v a="$this" -v b="$base" 'BEGIN { printf "| %.3g m | %.3g m | %+.1f %% |", b, a, 100 * (a - b) / b }')
+    grep "^| seat travel r.m.s. | seat $i |" "$T/base/report.md" | grep -qF -- "$want" || bad="$bad [travel $i: $want]"
+  done
+  [ -z "$bad" ] && ok report_baseline_change || notok report_baseline_change "missing$bad"
+  grep -q "^Against the baseline $T/soft.ini (which misses [0-9]* of its 24 targets): [0-9]* figures better, [0-9]* worse" "$T/base/report.md" &&
+    ok report_baseline_sentence || notok report_baseline_sentence "$(grep -m1 '^Against' "$T/base/report.md")"
+  grep -q '^| figure | at | target | baseline | this design | change | baseline result | result |$' "$T/base/report.md" &&
+    [ -s "$T/base/baseline_comfort.csv" ] && [ -s "$T/base/baseline_ride.csv" ] &&
+    ok report_baseline_table || notok report_baseline_table "no side-by-side header or baseline CSV"
+fi
+check_fails report_baseline_missing 2 "--baseline: .*nope.ini" report "$DATA/params.ini" --baseline "$T/nope.ini" -o "$T/badb"
+printf '[seat]\nstiffness = -5\n' >"$T/neg.ini"
+check_fails report_baseline_invalid 2 "--baseline: .*stiffness" report "$DATA/params.ini" --baseline "$T/neg.ini" -o "$T/badb"
+check_fails report_baseline_stdin 2 "--baseline '-'" report "$DATA/params.ini" --baseline - -o "$T/badb"
+check_no_file report_bad_baseline_no_report "$T/badb/report.html"
+
+# the default run (25 s): the folder holds the time series at picture
+# resolution, the peaks kept (min/max per bucket), well under 2 MB
+if check_ok report_default_run report "$DATA/params.ini" -o "$T/full"; then
+  kb=$(du -sk "$T/full" | cut -f1)
+  [ "$kb" -lt 2048 ] && ok report_folder_size || notok report_folder_size "$kb kB"
+  rows=$(csv_rows "$T/full/step.csv")
+  [ "$rows" -le 1300 ] && [ "$rows" -ge 600 ] && grep -q '^# note: decimated for the pictures from 25001 samples' "$T/full/step.csv" &&
+    ok report_step_decimated || notok report_step_decimated "$rows rows"
+  "$MODAL" step "$DATA/params.ini" --duration 1 --quiet -o "$T/step1.csv"
+  [ "$(csv_head "$T/full/step.csv")" = "$(csv_head "$T/step1.csv")" ] &&
+    ok report_step_columns || notok report_step_columns "$(csv_head "$T/full/step.csv" | head -c 200)"
+  # every peak |a| of the run survives decimation (5 digits)
+  bad=$(python3 - "$T/full/step.csv" "$T/full/step_summary.json" <<'PY'
+import csv, json, sys
+rows = [r for r in csv.reader(l for l in open(sys.argv[1]) if not l.startswith('#'))]
+head, data = rows[0], rows[1:]
+for ch in json.load(open(sys.argv[2]))['channels']:
+    for q in 'xva':
+        peak = ch['peak_' + q]
+        got = max(abs(float(r[head.index(ch['name'] + '_' + q)])) for r in data)
+        if abs(got - peak) > 1e-4 * max(peak, 1e-300) and not (peak == 0 and got < 1e-8):
+            print(ch['name'], q, got, peak)
+PY
+)
+  [ -z "$bad" ] && ok report_step_peaks_kept || notok report_step_peaks_kept "$bad"
+fi
+
+# a random road: the time-domain section is titled for the road and judged by
+# a_w, MTVV, VDV, crest factor and MSDV (from `modal run --comfort`), not by
+# settling times
+if check_ok report_run_road report "$DATA/params.ini" --run-road iso8608:class=C --duration 3 --speeds 10:20:2 -o "$T/rr"; then
+  sec=$(sed -n '/^### Run over iso8608:class=C$/,/^### /p' "$T/rr/report.md")
+  if [ -z "$sec" ]; then notok report_run_road_title "no section '### Run over iso8608:class=C'"
+  elif grep -q '^### Step run' "$T/rr/report.md" || echo "$sec" | grep -q 'settling'; then
+    notok report_run_road_title "a step section or settling times in a random-road report"
+  else ok report_run_road_title; fi
+  echo "$sec" | grep -q '^| channel | a\\_w | MTVV | VDV | crest factor | MTVV/a\\_w | MSDV | unit of a\\_w |$' &&
+    ok report_run_road_metrics || notok report_run_road_metrics "$(echo "$sec" | grep '^| channel')"
+  want=$("$MODAL" run "$DATA/params.ini" --road iso8608:class=C --duration 3 --comfort --summary --format json |
+         python3 -c 'import json,sys
+c = {x["name"]: x["comfort"] for x in json.load(sys.stdin)["channels"]}["seat2"]
+print("| seat2 | %.4g | %.4g | %.4g | %.4g | %.4g | %.4g | m/s^2 |" % tuple(c[k] for k in ("aw", "mtvv", "vdv", "crest_factor", "mtvv_ratio", "msdv_wf")))')
+  echo "$sec" | grep -qxF -- "$want" && ok report_run_road_values || notok report_run_road_values "want $want"
+  # the roll of the symmetric car is rounding noise: 0, its ratios undefined
+  echo "$sec" | grep -qx '| roll | 0 | 0 | 0 | — | — | — | rad/s^2 |' &&
+    ok report_run_road_noise || notok report_run_road_noise "$(echo "$sec" | grep '^| roll')"
 fi
