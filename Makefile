@@ -183,6 +183,7 @@ run: deps
 # shared: the sanitizers need the dynamic loader), then the installed tree
 # with the examples built against it.
 test: deps
+	@sh tools/deps.sh report
 	@$(MAKE) --no-print-directory build unit
 	@$(MAKE) --no-print-directory BUILD=$(SAN_BUILD) OPT="$(SAN_OPT)" unit
 	@$(MAKE) --no-print-directory BUILD=$(SAN_BUILD) OPT="$(SAN_OPT)" fuzz-replay
@@ -194,6 +195,7 @@ unit: $(TEST_BIN)
 	@sh tests/unit/run.sh $(TEST_BIN)
 
 cli-test: $(BUILD)/modal
+	@sh tools/deps.sh report
 	@MODAL=$(abspath $(BUILD)/modal) MODAL_PLOTS=$(abspath plots) sh tests/cli/run.sh
 
 # make install into a staging directory; the examples/ built against it with

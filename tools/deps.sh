@@ -1,10 +1,12 @@
 #!/bin/sh
 # Install the Debian packages modal needs, if any are missing.
-# Idempotent and silent when everything is present.  Usage: tools/deps.sh [build|bench|fuzz|cluster]
+# Idempotent and silent when everything is present.  Usage: tools/deps.sh [build|bench|fuzz|cluster|report]
+# (report: headless Chromium, which the tests of `modal report` render the HTML with)
 set -u
 pkgs="build-essential pkg-config python3 liblapacke-dev libopenblas-dev libopenblas-pthread-dev libfftw3-dev libinih-dev libjansson-dev libnlopt-dev cmake dpkg-dev libcmocka-dev gnuplot-nox groff-base"
 case "${1:-build}" in
   bench) pkgs="$pkgs python3-scipy python3-numpy" ;;
+  report) pkgs="$pkgs chromium" ;;
   fuzz) pkgs="$pkgs clang libclang-rt-14-dev" ;;
   cluster) pkgs="$pkgs parallel munge slurmctld slurmd slurm-client" ;;
 esac
