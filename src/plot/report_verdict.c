@@ -140,6 +140,12 @@ int report_figures_read(const char *comfort_csv, const char *ride_csv, report_fi
         read_comfort(&c, f);
         read_ride(&t, f);
         cli_csv_free(&t);
+        /* the verdict is for occupants: an empty seat (comfort.csv lists
+         * the head of every occupant) still moves, but nobody feels it */
+        for (int i = 1; i <= MODAL_NSEATS; i++)
+            for (int k = 0; k < REPORT_NTARGETS && isnan(f->value[REPORT_T_HEAD_AW][i]); k++)
+                if (strcmp(report_targets[k].wheel, "wheel") != 0)
+                    f->value[k][i] = NAN;
     }
     cli_csv_free(&c);
     return rc;

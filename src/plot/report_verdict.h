@@ -48,7 +48,8 @@ int report_targets_assign(report_targets_set *t, const char *arg);
 void report_target_names(char *buf, size_t size);
 
 /* The figures of one design at locations 1..4 (NaN: none, e.g. an empty
- * seat), with the Annex C label of each seat. */
+ * seat: the seat figures are kept only for a seat with an occupant, whose
+ * head comfort.csv lists), with the Annex C label of each seat. */
 typedef struct report_figures {
     double value[REPORT_NTARGETS][MODAL_NSEATS + 1];
     char label[MODAL_NSEATS + 1][96];

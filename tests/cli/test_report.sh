@@ -158,6 +158,11 @@ if check_ok report_escaping_and_set report "$T/we<ird&'dir/p.ini" --set seat.3.o
   grep -q '| seat.stiffness | 1: 20000, 2: 15000, 3: 15000, 4: 15000 |' "$T/esc/report.md" &&
     ok report_per_seat_values || notok report_per_seat_values "$(grep 'seat.stiffness' "$T/esc/report.md")"
   grep -q '^| head3 |' "$T/esc/report.md" && notok report_empty_seat "head3 listed" || ok report_empty_seat
+  # the verdict is for occupants: 5 figures at each of the 3 occupied seats
+  n=$(grep -c '^| [^|]* | seat [1-4] | ≤ ' "$T/esc/report.md")
+  if grep -q '^| [^|]* | seat 3 | ≤ ' "$T/esc/report.md" || [ "$n" -ne 15 ]; then
+    notok report_verdict_occupied_only "$n seat rows: $(grep '| seat 3 | ≤ ' "$T/esc/report.md" | head -2)"
+  else ok report_verdict_occupied_only; fi
   grep -q '^| head4 |' "$T/esc/report.md" && ok report_other_heads || notok report_other_heads "head4 missing"
 fi
 
