@@ -36,6 +36,8 @@ typedef struct cli_plot_job {
     int db, phase;            /* --db, --phase: frf in dB, with the unwrapped phase */
     int decimate;             /* the time series cut to what the pictures show
                                * (plot_step: `modal report`) */
+    int step_full;            /* plot_step drew step_full.png (the zoomed step.png
+                               * leaves part of the run out) */
     char stdin_copy[64];      /* "-" (standard input): the commands run read this copy */
 } cli_plot_job;
 

@@ -294,6 +294,7 @@ int plot_step(cli_plot_job *job, int quiet)
             cli_gpvars_num(&v, "tmax", zoom);
         if ((rc = plot_draw(job, "step.gp", &v, full ? "step_full.png" : "step.png", quiet)) != 0)
             goto cleanup;
+        job->step_full |= full;
     }
     if (job->data)
         goto cleanup;

@@ -197,13 +197,8 @@ void report_section_pictures(doc *d, const report_ctx *r)
                                  ? "Position, velocity and acceleration of body, seats and heads"
                                  : "Position, velocity and acceleration of body, seats and heads "
                                    "until every channel has settled (cf. the paper's Figure 13)");
-    char full[4200];
-    plot_path(&r->job, "step_full.png", full, sizeof full);
-    FILE *f = fopen(full, "r"); /* drawn only when the zoom leaves part of the run out */
-    if (f) {
-        fclose(f);
+    if (r->job.step_full)
         doc_image(d, "step_full.png", "The whole run");
-    }
     doc_image(d, "road.png", r->job.run_road ? "Road input at each tyre"
                                              : "Road input at each tyre (cf. the paper's Figure 12)");
     doc_para_class(d, "note", "The pictures of the time response are drawn from step.csv "

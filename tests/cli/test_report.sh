@@ -263,6 +263,15 @@ for ch in json.load(open(sys.argv[2]))['channels']:
 PY
 )
   [ -z "$bad" ] && ok report_step_peaks_kept || notok report_step_peaks_kept "$bad"
+  grep -q '<img src="step_full.png"' "$T/full/report.html" && ok report_step_full_shown ||
+    notok report_step_full_shown "the zoomed run without the whole one"
+  # the same folder again with a random road (no zoom, so no step_full.png
+  # drawn): the report must not show the stale picture of the step run
+  if check_ok report_rewrite_run_road report "$DATA/params.ini" --run-road iso8608:class=C --duration 2 \
+       --speeds 10:20:2 -o "$T/full"; then
+    grep -q 'step_full.png' "$T/full/report.html" && notok report_no_stale_picture "step_full.png shown" ||
+      ok report_no_stale_picture
+  fi
 fi
 
 # a random road: the time-domain section is titled for the road and judged by
