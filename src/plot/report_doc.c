@@ -38,11 +38,18 @@ static int symbol_at(const char *s, const char *start)
            s[3] != '_';
 }
 
-/* Units with their exponents raised (m/s<sup>2</sup>) and a_w subscripted;
- * everything else escaped. */
+/* Units with their exponents raised (m/s<sup>2</sup>), a_w subscripted and
+ * `commands` as code (a backtick without a partner stays); everything else
+ * escaped. */
 static void html_text(FILE *f, const char *s)
 {
+    int code = 0; /* inside `a command` */
     for (const char *p = s; *p; p++) {
+        if (*p == '`' && (code || strchr(p + 1, '`'))) {
+            fputs(code ? "</code>" : "<code>", f);
+            code = !code;
+            continue;
+        }
         size_t e = *p == '^' ? exponent_len(p, s) : 0;
         if (e) {
             fprintf(f, "<sup>%.*s</sup>", (int)e, p + 1);
@@ -182,7 +189,8 @@ static const char html_style[] =
     "border-bottom:1px solid #ccc}\n"
     "table{border-collapse:collapse;margin:0.5em 0 1em;font-size:0.9em}\n"
     "th,td{border:1px solid #ccc;padding:0.2em 0.6em}th{background:#eef3f8}\n"
-    "td.r,th.r{text-align:right;font-variant-numeric:tabular-nums}td.l,th.l{text-align:left}\n"
+    "td.r,th.r{text-align:right;font-variant-numeric:tabular-nums;white-space:nowrap}"
+    "td.l,th.l{text-align:left}\n"
     "tbody tr:nth-child(even){background:#f7f7f7}\n"
     "td.pass{color:#1a7f37;font-weight:bold}td.fail{color:#c62828;font-weight:bold}\n"
     "p.verdict{font-size:1.1em;font-weight:bold}p.note{font-size:0.85em;color:#444}\n"
