@@ -164,6 +164,9 @@ if check_ok report_escaping_and_set report "$T/we<ird&'dir/p.ini" --set seat.3.o
     notok report_verdict_occupied_only "$n seat rows: $(grep '| seat 3 | ≤ ' "$T/esc/report.md" | head -2)"
   else ok report_verdict_occupied_only; fi
   grep -q '^| head4 |' "$T/esc/report.md" && ok report_other_heads || notok report_other_heads "head4 missing"
+  # a car no longer symmetric rolls for real: its roll a_w is no noise
+  grep -Eq '^\| aw\\_rx at seat \| rad/s\^2 \| 0\.[0-9]*[1-9]' "$T/esc/report.md" &&
+    ok report_real_roll_kept || notok report_real_roll_kept "$(grep 'aw\\_rx' "$T/esc/report.md")"
 fi
 
 check_fails report_needs_dir 2 '-o DIR is required' report "$DATA/params.ini"
@@ -291,6 +294,9 @@ c = {x["name"]: x["comfort"] for x in json.load(sys.stdin)["channels"]}["seat2"]
 print("| seat2 | %.4g | %.4g | %.4g | %.4g | %.4g | %.4g | m/s^2 |" % tuple(c[k] for k in ("aw", "mtvv", "vdv", "crest_factor", "mtvv_ratio", "msdv_wf")))')
   echo "$sec" | grep -qxF -- "$want" && ok report_run_road_values || notok report_run_road_values "want $want"
   # the roll of the symmetric car is rounding noise: 0, its ratios undefined
+  grep -Eq '[0-9]e-(0?9|[1-9][0-9])' "$T/rr/report.md" "$T/rr/report.html" &&
+    notok report_run_road_no_noise "$(grep -Eoh '[^ ]*[0-9]e-(0?9|[1-9][0-9])' "$T/rr/report.md" | head -3)" ||
+    ok report_run_road_no_noise
   echo "$sec" | grep -qx '| roll | 0 | 0 | 0 | — | — | — | rad/s^2 |' &&
     ok report_run_road_noise || notok report_run_road_noise "$(echo "$sec" | grep '^| roll')"
 fi
