@@ -174,6 +174,7 @@ static int body_arm(report_ctx *r)
 static int collect(report_ctx *r)
 {
     char c[4200], t[4200];
+    r->job.decimate = 1; /* the folder keeps what the pictures show */
     int rc = cmd_plot_make(&r->job, CLI_PLOT_MODES | CLI_PLOT_FRF | CLI_PLOT_COMFORT |
                                         CLI_PLOT_STEP | (r->job.nvary ? CLI_PLOT_SWEEP : 0),
                            1);
@@ -284,7 +285,6 @@ int cmd_report(int argc, char **argv)
         rc = plot_job_guard(&r->job, kinds, own);
     if (rc == 0)
         rc = plot_job_setup(&r->job);
-    r->job.decimate = 1;
     if (rc == 0)
         rc = collect(r);
     if (rc == 0)
