@@ -14,10 +14,11 @@ PY=python3; [ -x /usr/bin/python3 ] && PY=/usr/bin/python3
 PNGCHECK="$PY $ROOT/tests/cli/png_check.py"
 
 # chromium_run NAME ARGS...: headless Chromium on $T/NAME's own profile,
-# stdout to $T/NAME.out, stderr to $T/NAME.err
+# stdout to $T/NAME.out, stderr to $T/NAME.err; a browser that hangs is
+# stopped after 120 s (the check then fails on the missing output)
 chromium_run() {
   n=$1; shift
-  chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --user-data-dir="$T/profile-$n" \
+  timeout 120 chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --user-data-dir="$T/profile-$n" \
     "$@" >"$T/$n.out" 2>"$T/$n.err" </dev/null
 }
 
