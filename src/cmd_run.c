@@ -297,6 +297,13 @@ typedef struct liftoff {
     double time, force, load;
 } liftoff;
 
+/* A channel's time-domain comfort once the run is over: r (its weighting)
+ * and rf (Wf, for the MSDV) where ok, okf; noise: a_w at the noise floor. */
+typedef struct td_result {
+    modal_tdcomfort_result r, rf;
+    int ok, okf, noise;
+} td_result;
+
 /* Bytes of one CSV field as modal_sim_csv writes it: "-1.234567891e-01,". */
 #define CSV_FIELD_BYTES 17.0
 
@@ -310,6 +317,7 @@ typedef struct sink {
     size_t stride;
     modal_tdcomfort **tdc;  /* per channel, NULL where none */
     modal_tdcomfort **msdv; /* per channel: Wf for the motion sickness dose, or NULL */
+    struct td_result *td;   /* per channel, after the run (comfort_collect) */
     const channels *ch;
     liftoff lift;
     int overflow;           /* 1: a sample was not finite (at t_overflow) */
@@ -480,6 +488,59 @@ static int channel_weighting(const run_opts *o, const channels *ch, size_t i)
     return y->rotational ? MODAL_WE : o->weighting;
 }
 
+/* The channels' comfort results into sk->td, with the noise floor
+ * (modal/noise.h): a channel whose a_w is below 1e-8 of the largest a_w of
+ * the channels (rotations and translations through the body's arm: the roll
+ * of a car symmetric left to right on one profile) gets a_w, MTVV, VDV and
+ * its peak as 0, no crest factor, ratios or advice; one note names them.
+ * 0, or 1 out of memory. */
+static int comfort_collect(const modal_model *m, const channels *ch, sink *sk, cli_notes *all,
+                           cli_notes *shown)
+{
+    if (!sk->tdc)
+        return 0;
+    td_result *td = calloc(ch->n, sizeof *td);
+    if (!td)
+        return 1;
+    sk->td = td;
+    double big[2] = {0, 0}, scale[2];
+    for (size_t i = 0; i < ch->n; i++) {
+        td[i].ok = sk->tdc[i] && modal_tdcomfort_result_get(sk->tdc[i], &td[i].r) == MODAL_OK;
+        td[i].okf = sk->msdv[i] && modal_tdcomfort_result_get(sk->msdv[i], &td[i].rf) == MODAL_OK;
+        if (td[i].ok)
+            big[ch->rows[i].rotational] = fmax(big[ch->rows[i].rotational], td[i].r.aw);
+    }
+    modal_noise_scales(big[0], big[1], modal_noise_arm(m), &scale[0], &scale[1]);
+    char list[1024] = "";
+    for (size_t i = 0; i < ch->n; i++) {
+        modal_tdcomfort_result *r = &td[i].r;
+        if (!td[i].ok || r->aw == 0.0 || !modal_noise_below(r->aw, scale[ch->rows[i].rotational]))
+            continue;
+        td[i].noise = 1;
+        r->aw = r->mtvv = r->vdv = r->peak = r->msdv = 0.0;
+        r->crest = r->mtvv_ratio = r->vdv_ratio = r->mtvv_time = NAN;
+        r->flags = 0;
+        size_t n = strlen(list);
+        if (n + strlen(ch->name[i]) + 3 < sizeof list)
+            snprintf(list + n, sizeof list - n, "%s%s", n ? ", " : "", ch->name[i]);
+    }
+    if (list[0]) {
+        char what[sizeof list + 64];
+        snprintf(what, sizeof what, "comfort a_w, MTVV and VDV of %s", list);
+        cli_notes_noise(all, what, "the largest a_w of the channels (a rotation times the "
+                                   "body's arm)");
+        cli_notes_noise(shown, what, "the largest a_w of the channels (a rotation times the "
+                                     "body's arm)");
+    }
+    return 0;
+}
+
+/* A ratio of the comfort table: "-" where there is none (a_w 0). */
+static void ratio_cell(char *buf, size_t cap, double v)
+{
+    snprintf(buf, cap, isfinite(v) ? "%.3g" : "-", v);
+}
+
 static void comfort_text(FILE *f, const run_opts *o, double fs, const channels *ch,
                          const sink *sk)
 {
@@ -490,40 +551,46 @@ static void comfort_text(FILE *f, const run_opts *o, double fs, const channels *
             "advice (ISO 2631-1 6.2.1, 6.3.3)");
     int rot = 0;
     for (size_t i = 0; i < ch->n; i++) {
-        modal_tdcomfort_result r, rf;
-        if (!sk->tdc[i] || modal_tdcomfort_result_get(sk->tdc[i], &r) != MODAL_OK)
+        const td_result *t = &sk->td[i];
+        if (!t->ok)
             continue;
-        char adv[160], msdv[32] = "-";
-        modal_tdcomfort_advice(&r, adv, sizeof adv);
-        if (sk->msdv[i] && modal_tdcomfort_result_get(sk->msdv[i], &rf) == MODAL_OK)
-            snprintf(msdv, sizeof msdv, "%.4g", rf.msdv);
-        fprintf(f, "%-14s %2s %10.4g %10.4g %10.4g %10s %8.3g %9.3g %9.3g  %s\n", ch->name[i],
-                modal_weighting_get(channel_weighting(o, ch, i))->name, r.aw, r.mtvv, r.vdv, msdv,
-                r.crest, r.mtvv_ratio, r.vdv_ratio, adv);
+        char adv[160], msdv[32] = "-", crest[16], mr[16], vr[16];
+        if (t->noise)
+            snprintf(adv, sizeof adv, "at the noise floor (see the note)");
+        else
+            modal_tdcomfort_advice(&t->r, adv, sizeof adv);
+        if (t->okf)
+            snprintf(msdv, sizeof msdv, "%.4g", t->rf.msdv);
+        ratio_cell(crest, sizeof crest, t->r.crest);
+        ratio_cell(mr, sizeof mr, t->r.mtvv_ratio);
+        ratio_cell(vr, sizeof vr, t->r.vdv_ratio);
+        fprintf(f, "%-14s %2s %10.4g %10.4g %10.4g %10s %8s %9s %9s  %s\n", ch->name[i],
+                modal_weighting_get(channel_weighting(o, ch, i))->name, t->r.aw, t->r.mtvv,
+                t->r.vdv, msdv, crest, mr, vr, adv);
         rot |= ch->rows[i].rotational;
     }
     fprintf(f, "units: a_w, MTVV m/s^2, VDV m/s^1.75, MSDV m/s^1.5%s\n",
             rot ? " (roll, pitch: rad/s^2, rad/s^1.75)" : "");
 }
 
-static json_t *tdcomfort_json(const run_opts *o, const channels *ch, const sink *sk, size_t i,
-                              const modal_tdcomfort_result *r)
+static json_t *tdcomfort_json(const run_opts *o, const channels *ch, const sink *sk, size_t i)
 {
+    const modal_tdcomfort_result *r = &sk->td[i].r;
+    const char *none = sk->td[i].noise ? "a_w is at the noise floor (see notes)" : "a_w is 0";
     json_t *j = json_object();
     int bad = !j;
-    modal_tdcomfort_result rf;
     bad |= cli_json_set_str(j, "weighting", modal_weighting_get(channel_weighting(o, ch, i))->name);
     bad |= cli_json_set_str(j, "unit", ch->rows[i].rotational ? "rad/s^2" : "m/s^2");
     bad |= cli_json_set_num(j, "aw", r->aw, NULL);
     bad |= cli_json_set_num(j, "mtvv", r->mtvv, NULL);
-    bad |= cli_json_set_num(j, "mtvv_time", r->mtvv_time, NULL);
+    bad |= cli_json_set_num(j, "mtvv_time", r->mtvv_time, none);
     bad |= cli_json_set_num(j, "vdv", r->vdv, NULL);
-    bad |= cli_json_set_num(j, "crest_factor", r->crest, NULL);
-    bad |= cli_json_set_num(j, "mtvv_ratio", r->mtvv_ratio, "a_w is 0");
-    bad |= cli_json_set_num(j, "vdv_ratio", r->vdv_ratio, "a_w is 0");
+    bad |= cli_json_set_num(j, "crest_factor", r->crest, none);
+    bad |= cli_json_set_num(j, "mtvv_ratio", r->mtvv_ratio, none);
+    bad |= cli_json_set_num(j, "vdv_ratio", r->vdv_ratio, none);
     bad |= cli_json_set_bool(j, "basic_method_adequate", !r->flags);
-    if (sk->msdv && sk->msdv[i] && modal_tdcomfort_result_get(sk->msdv[i], &rf) == MODAL_OK)
-        bad |= cli_json_set_num(j, "msdv_wf", rf.msdv, NULL);
+    if (sk->td[i].okf)
+        bad |= cli_json_set_num(j, "msdv_wf", sk->td[i].rf.msdv, NULL);
     return cli_json_done(j, bad);
 }
 
@@ -543,9 +610,8 @@ static json_t *channel_json(const run_opts *o, const channels *ch, size_t i,
         bad |= cli_json_set_num(j, q[k][2], sum[i].final[k], NULL);
     }
     bad |= cli_json_set_num(j, "settling_time", sum[i].settling_time, NULL);
-    modal_tdcomfort_result r;
-    if (sk->tdc && sk->tdc[i] && modal_tdcomfort_result_get(sk->tdc[i], &r) == MODAL_OK)
-        bad |= cli_json_set_new(j, "comfort", tdcomfort_json(o, ch, sk, i, &r));
+    if (sk->td && sk->td[i].ok)
+        bad |= cli_json_set_new(j, "comfort", tdcomfort_json(o, ch, sk, i));
     return cli_json_done(j, bad);
 }
 
@@ -838,6 +904,10 @@ static int run_command(int argc, char **argv, int is_step, const char *usage)
         goto cleanup;
     }
     summary_noise(m, &ch, sum, &notes, &notes_shown);
+    if (comfort_collect(m, &ch, &sk, &notes, &notes_shown) != 0) {
+        rc = cli_fail(NULL, MODAL_ENOMEM);
+        goto cleanup;
+    }
     if (o.summary_stdout) {
         if (c.opts.format == CLI_JSON) {
             if ((rc = summary_json(out.f, what, &o, s, &ch, sum, &sk, &notes)) != 0)
@@ -866,6 +936,7 @@ cleanup:
     free(sum);
     comfort_free(sk.tdc, ch.n);
     comfort_free(sk.msdv, ch.n);
+    free(sk.td);
     channels_free(&ch);
     cli_notes_free(&notes);
     cli_notes_free(&notes_shown);

@@ -14,7 +14,6 @@
 #include "cli_guard.h"
 #include "cmd_plot.h"
 #include "cmds.h"
-#include "modal/noise.h"
 #include "report_sections.h"
 
 const char cmd_report_usage[] =
@@ -156,19 +155,6 @@ static int run_summary(report_ctx *r)
     return rc == 0 ? report_step_read(path, &r->run) : rc;
 }
 
-/* The body's arm for the noise floor of the ride figures. */
-static int body_arm(report_ctx *r)
-{
-    modal_error err;
-    modal_error_clear(&err);
-    modal_model *m = modal_model_create(r->job.common.params, &err);
-    if (!m)
-        return cli_fail(&err, err.status);
-    r->arm = modal_noise_arm(m);
-    modal_model_destroy(m);
-    return 0;
-}
-
 /* Every number the report shows, from the commands, before any of it is
  * written. */
 static int collect(report_ctx *r)
@@ -180,8 +166,6 @@ static int collect(report_ctx *r)
                            1);
     if (rc == 0)
         rc = run_summary(r);
-    if (rc == 0)
-        rc = body_arm(r);
     if (rc == 0)
         rc = design_csv(r, "ride", NULL, "ride.csv");
     if (rc == 0) {

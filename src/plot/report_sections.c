@@ -6,7 +6,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "modal/noise.h"
 #include "modal/ride.h"
 
 static void fmt(char *buf, size_t size, double x)
@@ -258,46 +257,25 @@ static int details_comfort(doc *d, const report_ctx *r)
     return 0;
 }
 
-/* The noise floor of the ride figures (modal/noise.h): the weighted
- * accelerations of the seats, translations (m/s^2) and rotations (rad/s^2)
- * judged together through the body's arm; the other figures are not exact
- * zeros in exact arithmetic.  below[row] = 1 for a value the report writes
- * as 0; the rows so marked are added to the notes. */
-static void ride_noise(report_ctx *r, const cli_csv *t, unsigned char *below)
+/* The notes of a CSV the tool wrote ("# note: ..." lines above its header:
+ * values it wrote as 0 at the noise floor), each prefixed with where. */
+static void csv_notes(report_ctx *r, const char *path, const char *where)
 {
-    int cq = cli_csv_col(t, "quantity"), cl = cli_csv_col(t, "location");
-    int cv = cli_csv_col(t, "value"), cu = cli_csv_col(t, "unit");
-    double trans = 0, rot = 0, st, sr;
-    for (size_t k = 0; k < t->nrow; k++) {
-        double v = fabs(cli_csv_num(t, k, cv));
-        if (!strcmp(cli_csv_get(t, k, cu), "m/s^2") && v > trans)
-            trans = v;
-        if (!strcmp(cli_csv_get(t, k, cu), "rad/s^2") && v > rot)
-            rot = v;
+    FILE *f = fopen(path, "r");
+    char line[2048];
+    if (!f)
+        return;
+    while (fgets(line, sizeof line, f) && line[0] == '#') {
+        line[strcspn(line, "\n")] = '\0';
+        if (strncmp(line, "# note: ", 8) == 0)
+            cli_notes_add(&r->notes, "%s: %s", where, line + 8);
     }
-    modal_noise_scales(trans, rot, r->arm, &st, &sr);
-    char what[512] = "";
-    size_t n = 0;
-    for (size_t k = 0; k < t->nrow; k++) {
-        const char *u = cli_csv_get(t, k, cu);
-        int is_rot = !strcmp(u, "rad/s^2");
-        double v = cli_csv_num(t, k, cv);
-        below[k] = (is_rot || !strcmp(u, "m/s^2")) && v != 0 &&
-                   modal_noise_below(v, is_rot ? sr : st);
-        if (below[k] && n < sizeof what)
-            n += (size_t)snprintf(what + n, sizeof what - n, "%s%s at %s", n ? ", " : "",
-                                  cli_csv_get(t, k, cq), cli_csv_get(t, k, cl));
-    }
-    if (n)
-        cli_notes_add(&r->notes,
-                      "Ride table: written as 0 at the noise floor (|value| <= %g times the "
-                      "largest weighted acceleration of the ride figures, a rotation times "
-                      "the body's arm): %s", MODAL_NOISE_RTOL, what);
+    fclose(f);
 }
 
 /* The long CSV of `modal ride` as one table: a row per quantity and kind
  * of location, a column per seat or wheel 1..4 ("-": an empty seat). */
-static void ride_table(doc *d, const cli_csv *t, const unsigned char *below)
+static void ride_table(doc *d, const cli_csv *t)
 {
     static const char *const head[] = {"figure", "unit", "1", "2", "3", "4"};
     int cq = cli_csv_col(t, "quantity"), cl = cli_csv_col(t, "location");
@@ -325,7 +303,7 @@ static void ride_table(doc *d, const cli_csv *t, const unsigned char *below)
                 n2 != strlen(loc) || strncmp(l2, loc, n2 - 1) != 0 || l2[n2 - 1] < '1' ||
                 l2[n2 - 1] > '4')
                 continue;
-            fmt(val[l2[n2 - 1] - '1'], sizeof val[0], below[k2] ? 0.0 : cli_csv_num(t, k2, cv));
+            fmt(val[l2[n2 - 1] - '1'], sizeof val[0], cli_csv_num(t, k2, cv));
         }
         const char *cells[] = {key, cli_csv_get(t, k, cu), val[0], val[1], val[2], val[3]};
         doc_table_row(d, cells, "llrrrr");
@@ -341,13 +319,7 @@ static int details_ride(doc *d, report_ctx *r)
     int rc = cli_csv_read(path, &t);
     if (rc != 0)
         return rc;
-    unsigned char *below = calloc(t.nrow ? t.nrow : 1, 1);
-    if (!below) {
-        cli_csv_free(&t);
-        fprintf(stderr, "modal: error: out of memory reading '%s'\n", path);
-        return 1;
-    }
-    ride_noise(r, &t, below);
+    csv_notes(r, path, "Ride table");
     doc_heading(d, 3, "Ride (ISO 2631-1)");
     snprintf(text, sizeof text,
              "The ride figures of `modal ride` on the same road and speed (8 h exposure), "
@@ -360,10 +332,9 @@ static int details_ride(doc *d, report_ctx *r)
              "load, and that load over the static one.  seatN is the seat frame mass below "
              "the cushion.", MODAL_HGCZ_LO, MODAL_HGCZ_HI);
     doc_para(d, text);
-    ride_table(d, &t, below);
+    ride_table(d, &t);
     static const char *const files[] = {"ride.csv"};
     doc_files(d, files, 1);
-    free(below);
     cli_csv_free(&t);
     return 0;
 }
@@ -394,52 +365,6 @@ static void step_table(doc *d, const report_step *st)
     doc_table_end(d);
 }
 
-/* The noise floor of the time-domain comfort (modal/noise.h): a_w, MTVV and
- * VDV of a channel against the largest of the same figure among the
- * channels, rotations through the body's arm; the ratios of such a value
- * (crest factor, MTVV/a_w) are not defined.  below[c] = 1 for such a channel. */
-static void run_noise(report_ctx *r, unsigned char *below)
-{
-    static const int dims[] = {0, 1, 2}; /* aw, mtvv, vdv */
-    char what[512] = "";
-    size_t n = 0;
-    const report_step *st = &r->run;
-    for (size_t c = 0; c < st->nchannels; c++)
-        below[c] = 0;
-    for (size_t j = 0; j < sizeof dims / sizeof dims[0]; j++) {
-        double trans = 0, rot = 0, s_t, s_r;
-        for (size_t c = 0; c < st->nchannels; c++) {
-            const report_channel *ch = &st->channels[c];
-            double v = fabs(ch->comfort[dims[j]]);
-            int is_rot = !strncmp(ch->comfort_unit, "rad", 3);
-            if (ch->have_comfort && v == v) {
-                if (is_rot && v > rot)
-                    rot = v;
-                if (!is_rot && v > trans)
-                    trans = v;
-            }
-        }
-        modal_noise_scales(trans, rot, r->arm, &s_t, &s_r);
-        for (size_t c = 0; c < st->nchannels; c++) {
-            const report_channel *ch = &st->channels[c];
-            int is_rot = !strncmp(ch->comfort_unit, "rad", 3);
-            if (ch->have_comfort && ch->comfort[dims[j]] != 0 &&
-                modal_noise_below(ch->comfort[dims[j]], is_rot ? s_r : s_t) && !below[c]) {
-                below[c] = 1;
-                if (n < sizeof what)
-                    n += (size_t)snprintf(what + n, sizeof what - n, "%s%s", n ? ", " : "",
-                                          ch->name);
-            }
-        }
-    }
-    if (n)
-        cli_notes_add(&r->notes,
-                      "Run table: written as 0 at the noise floor (|value| <= %g times the "
-                      "largest of the same figure among the channels, a rotation times the "
-                      "body's arm), their crest factor and MTVV/a_w as \u2014: a_w, MTVV and "
-                      "VDV of %s", MODAL_NOISE_RTOL, what);
-}
-
 /* A random or measured road: the time-domain comfort of ISO 2631-1 (6.2.1,
  * 6.3): a_w, MTVV, VDV, crest factor, MTVV/a_w and the motion sickness dose,
  * the numbers a run over a road without an end state is judged by. */
@@ -447,12 +372,6 @@ static int run_table(doc *d, report_ctx *r)
 {
     const report_step *st = &r->run;
     char para[1024];
-    unsigned char *below = calloc(st->nchannels ? st->nchannels : 1, 1);
-    if (!below) {
-        fprintf(stderr, "modal: error: out of memory\n");
-        return 1;
-    }
-    run_noise(r, below);
     snprintf(para, sizeof para,
              "Time-domain run (exact state-space integration) over %s at %g m/s, %g s "
              "from rest, dt %g s, judged as ISO 2631-1 asks of a run: the weighted r.m.s. "
@@ -473,17 +392,13 @@ static int run_table(doc *d, report_ctx *r)
         char cell[REPORT_COMFORT_FIELDS][32];
         const char *cells[REPORT_COMFORT_FIELDS + 2] = {ch->name};
         for (int k = 0; k < REPORT_COMFORT_FIELDS; k++) {
-            double v = ch->comfort[k];
-            if (below[c])
-                v = k <= 2 ? 0.0 : k <= 4 ? NAN : v;
-            fmt(cell[k], sizeof cell[k], v);
+            fmt(cell[k], sizeof cell[k], ch->comfort[k]);
             cells[k + 1] = cell[k];
         }
         cells[REPORT_COMFORT_FIELDS + 1] = ch->comfort_unit;
         doc_table_row(d, cells, "lrrrrrrl");
     }
     doc_table_end(d);
-    free(below);
     return 0;
 }
 
@@ -497,7 +412,7 @@ static int details_run(doc *d, report_ctx *r)
         rc = run_table(d, r);
     else
         step_table(d, &r->run);
-    for (size_t k = 0; k < r->run.nnotes && !r->job.run_road; k++) /* of the peaks shown */
+    for (size_t k = 0; k < r->run.nnotes; k++) /* the tool's: values it wrote as 0 */
         cli_notes_add(&r->notes, "%s table: %s", title, r->run.notes[k]);
     static const char *const files[] = {"step.csv", "road.csv", "step_summary.json"};
     doc_files(d, files, 3);

@@ -19,7 +19,6 @@ typedef struct report_ctx {
     const char *baseline;       /* --baseline FILE, or NULL */
     report_figures fig, base_fig;
     report_step run;            /* the time-domain run's summary */
-    double arm;                 /* the body's arm (modal_noise_arm), for the noise floor */
     cli_notes notes;            /* values the report writes as 0, said once */
 } report_ctx;
 

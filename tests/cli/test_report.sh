@@ -86,12 +86,12 @@ if check_ok report_paper report "$DATA/params.ini" --duration 2 --speeds 10:30:3
   grep -q '@page{size:A4' "$R/report.html" && grep -q '@media print{' "$R/report.html" &&
     grep -q 'h2{break-before:page' "$R/report.html" &&
     ok report_print_style || notok report_print_style "no A4 print style with page breaks"
-  # nothing below the noise floor of its channel: the paper's car gives the
-  # roll at seats as rounding noise (1e-14) in `modal ride`; the report shows
-  # 0 and says so once, in the notes
+  # nothing below the noise floor of its channel: the paper's car rolls by
+  # rounding noise only; `modal ride` writes it as 0 with a note, the report
+  # shows the 0 and carries the note into its Notes
   if grep -Eq '[0-9]e-(0?9|[1-9][0-9])' "$R/report.md"; then
     notok report_noise_floor "$(grep -Eo '[^ ]*[0-9]e-(0?9|[1-9][0-9])' "$R/report.md" | head -3)"
-  elif csv_data "$R/ride.csv" | grep -Eq '^aw_rx,seat1,[-0-9.]+e-1[0-9]' &&
+  elif csv_data "$R/ride.csv" | grep -q '^aw_rx,seat1,0,' && grep -q '^# note: written as 0 at the noise floor.*roll' "$R/ride.csv" &&
        grep -Eq '^\| aw\\_rx at seat \| rad/s\^2 \| 0 \| 0 \| 0 \| 0 \|$' "$R/report.md" &&
        grep -q '^Ride table: written as 0 at the noise floor' "$R/report.md"; then
     ok report_noise_floor

@@ -86,6 +86,21 @@ if check_ok step_comfort_json step "$P" --duration 5 --comfort --summary --forma
     && ok step_comfort_json_we || notok step_comfort_json_we "$(cat "$T/py")"
 fi
 
+# the noise floor of the time-domain comfort: the symmetric car's roll on one
+# profile is rounding noise, written as 0 (no ratios, no advice) with a note,
+# in text and JSON; the same car made asymmetric keeps a real roll a_w
+check_ok run_comfort_noise run "$P" --road iso8608:class=C,seed=2 --duration 3 --comfort --summary
+grep -Eq '^roll +We +0 +0 +0 +- +- +- +- +at the noise floor' "$T/out" \
+  && grep -q '^note: written as 0 at the noise floor.*comfort a_w, MTVV and VDV of roll' "$T/out" \
+  && ok run_comfort_noise_roll || notok run_comfort_noise_roll "$(grep -E '^(roll|note)' "$T/out")"
+if check_ok run_comfort_noise_json run "$P" --road iso8608:class=C,seed=2 --duration 3 --comfort --summary --format json; then
+  /usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); c={x["name"]: x["comfort"] for x in d["channels"]}["roll"]; assert c["aw"] == 0 and c["crest_factor"] is None and "noise floor" in c["crest_factor_null_reason"] and any("comfort a_w" in n for n in d["notes"])' "$T/out" 2>"$T/py" \
+    && ok run_comfort_noise_json_roll || notok run_comfort_noise_json_roll "$(cat "$T/py")"
+fi
+check_ok run_comfort_asymmetric run "$P" --road iso8608:class=C,seed=2 --duration 3 --comfort --summary --set seat.1.stiffness=20000
+grep -Eq '^roll +We +[0-9.]*[1-9][0-9.e-]* ' "$T/out" && ! grep -q 'comfort a_w, MTVV and VDV of roll' "$T/out" \
+  && ok run_comfort_asymmetric_roll || notok run_comfort_asymmetric_roll "$(grep -E '^roll' "$T/out")"
+
 # Roads of `modal run`.
 check_ok run_bump run "$P" --road bump:length=0.5,height=0.05,time=0.1 --duration 2 --quiet
 check_ok run_pothole run "$P" --road pothole:length=0.3,height=0.04,side=left --duration 2 --quiet
