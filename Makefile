@@ -157,6 +157,7 @@ $(BUILD)/tests/%: tests/unit/%.c $(BUILD)/libmodal.a $(HDRS)
 # The prototype of the fast sweep option (lib/fastride.c) has a private
 # header only: its test and benchmark see lib/ too.
 $(BUILD)/tests/test_fastride: CPPFLAGS += -Ilib
+$(BUILD)/tests/test_sweep_fast: CPPFLAGS += -Ilib
 
 # tests/unit/test_cli_*.c test the tool's own modules: linked with its objects.
 CLI_TEST_OBJ := $(filter-out $(BUILD)/obj/src/modal.o,$(CLI_OBJ))

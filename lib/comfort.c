@@ -117,9 +117,7 @@ int modal_comfort_opts_check(const modal_comfort_opts *o, modal_error *err)
     return MODAL_OK;
 }
 
-/* a_w is an integral reported to 4 digits: the response needs 1e-6, not
- * the 1e-8 default, which saves most direct-solve fallbacks (modal/frf.h) */
-#define COMFORT_RTOL 1e-6
+#define COMFORT_RTOL MODAL_COMFORT_RTOL
 
 struct modal_comfort_ws {
     modal_comfort_opts o;

@@ -250,6 +250,9 @@ struct modal_fastride_ws {
     double complex *gd, *gdl, *gdu, *gb, *gab;
     lapack_int *gipiv;
     double acc[MODAL_FASTRIDE_MAXCH], accu[MODAL_FASTRIDE_MAXCH];
+    /* damped eigenvalues of the last evaluation's systems (resolution check) */
+    int last_split, last_ok;
+    double *da, *dwr, *dwi;
 };
 
 /* ---- workspace ------------------------------------------------------------- */
@@ -284,6 +287,12 @@ static int lapack_sizes(modal_fastride_ws *ws)
     ws->nlwork = (lapack_int)wq;
     ws->nliwork = iq;
     if (LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'V', ns, &d, ns, &d, &d, NULL, 1, &d, ns, &wq,
+                           -1) != 0)
+        return MODAL_EINTERNAL;
+    if ((lapack_int)wq > ws->nlwork)
+        ws->nlwork = (lapack_int)wq;
+    lapack_int nd = 2 * MAXN;
+    if (LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'N', nd, &d, nd, &d, &d, NULL, 1, NULL, 1, &wq,
                            -1) != 0)
         return MODAL_EINTERNAL;
     if ((lapack_int)wq > ws->nlwork)
@@ -340,6 +349,9 @@ static int alloc_ws(modal_fastride_ws *ws)
     GRAB(ws->gb, MAXS * FB * MAXEXC);
     GRAB(ws->gab, 7 * MAXS * FB);
     GRAB(ws->gipiv, MAXS * FB);
+    GRAB(ws->da, 4 * nn);
+    GRAB(ws->dwr, 2 * MAXN);
+    GRAB(ws->dwi, 2 * MAXN);
 #undef GRAB
     return ok ? MODAL_OK : MODAL_ENOMEM;
 }
@@ -413,6 +425,9 @@ void modal_fastride_ws_destroy(modal_fastride_ws *ws)
     free(ws->gb);
     free(ws->gab);
     free(ws->gipiv);
+    free(ws->da);
+    free(ws->dwr);
+    free(ws->dwi);
     free(ws);
 }
 
@@ -1623,6 +1638,7 @@ int modal_fastride_evaluate(modal_fastride_ws *ws, const modal_model *m,
     if ((st = modal_model_road_delays(m, speed, tau, err)) != MODAL_OK)
         return st;
     ws->clock++;
+    ws->last_ok = 0;
     res->f_bounce_hz = res->f_seat_hz = res->f_head_hz = NAN;
     res->leaves_built = 0;
     int P[MAXN] = {0}, sys[2], nsys;
@@ -1643,6 +1659,8 @@ int modal_fastride_evaluate(modal_fastride_ws *ws, const modal_model *m,
     for (int t = 0; t < nsys; t++)
         if ((st = system_modes(ws, sys[t], err)) != MODAL_OK)
             return st;
+    ws->last_split = res->split;
+    ws->last_ok = 1;
     merge_modes(ws, m, sys, nsys);
     res->f_bounce_hz = first_of_group(ws, m->n, MODAL_G_BOUNCE);
     res->f_seat_hz = first_of_group(ws, m->n, MODAL_G_SEAT);
@@ -1666,6 +1684,54 @@ int modal_fastride_evaluate(modal_fastride_ws *ws, const modal_model *m,
         res->rms[c] = sqrt(ws->accu[c]);
     }
     return MODAL_OK;
+}
+
+/* ---- damping of the damped modes --------------------------------------------------- */
+
+/* The state matrix [0 I; -M^-1 K  -M^-1 C] of system h (M diagonal) and
+ * its eigenvalues by LAPACKE_dgeev without vectors (what modes_damped.c
+ * computes with vectors); the smallest -Re l / |l| of the complex ones
+ * into *zmin. */
+static int system_damping(modal_fastride_ws *ws, int h, double *zmin, modal_error *err)
+{
+    const fr_system *s = &ws->sys[h];
+    size_t n = s->n, ns = 2 * n;
+    double *A = ws->da;
+    memset(A, 0, ns * ns * sizeof *A);
+    for (size_t j = 0; j < n; j++) {
+        A[j + ns * (n + j)] = 1.0;
+        for (size_t i = 0; i < n; i++) {
+            A[(n + i) + ns * j] = -s->K[i + n * j] / s->m[i];
+            A[(n + i) + ns * (n + j)] = -s->C[i + n * j] / s->m[i];
+        }
+    }
+    lapack_int info = LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'N', (lapack_int)ns, A,
+                                         (lapack_int)ns, ws->dwr, ws->dwi, NULL, 1, NULL, 1,
+                                         ws->lwork, ws->nlwork);
+    if (info != 0)
+        return modal_error_lapack(err, "LAPACKE_dgeev (damped eigenvalues)", (int)info);
+    for (size_t j = 0; j < ns; j++)
+        if (ws->dwi[j] > 0.0) {
+            double z = -ws->dwr[j] / hypot(ws->dwr[j], ws->dwi[j]);
+            *zmin = z < *zmin ? z : *zmin;
+        }
+    return MODAL_OK;
+}
+
+int modal_fastride_min_damping(modal_fastride_ws *ws, double *zeta_min, modal_error *err)
+{
+    if (!ws || !zeta_min)
+        return modal_error_set(err, MODAL_EINPUT, "fast evaluation: missing argument");
+    if (!ws->last_ok)
+        return modal_error_set(err, MODAL_EINPUT, "fast evaluation: no model evaluated");
+    *zeta_min = INFINITY;
+    int st = MODAL_OK;
+    if (ws->last_split)
+        for (int h = 0; h < 2 && st == MODAL_OK; h++)
+            st = system_damping(ws, h, zeta_min, err);
+    else
+        st = system_damping(ws, 2, zeta_min, err);
+    return st;
 }
 
 /* ---- rows -------------------------------------------------------------------------- */

@@ -84,6 +84,18 @@ int modal_fastride_evaluate(modal_fastride_ws *ws, const modal_model *m,
                             double waviness, double speed, modal_fastride_result *res,
                             modal_error *err);
 
+/* The smallest damping ratio -Re l / |l| over the complex eigenvalues l of
+ * the damped state matrix of the model of the last successful
+ * modal_fastride_evaluate on ws (its mirror halves when it was split: the
+ * same eigenvalues to rounding), +INFINITY if none is complex.  These are
+ * the damping ratios modal_modes_create gives its underdamped modes (the
+ * overdamped ones have ratios > 1), from eigenvalues only (LAPACKE_dgeev
+ * without vectors), so that a caller can tell, without the damped
+ * eigensolution, that modal_comfort_check_modes cannot refuse the model.
+ * No allocation.  MODAL_EINPUT if nothing was evaluated; LAPACK failure as
+ * MODAL_EINTERNAL. */
+int modal_fastride_min_damping(modal_fastride_ws *ws, double *zeta_min, modal_error *err);
+
 /* ---- rows of the named outputs (until modal/outputs.h is merged) ---- */
 
 /* The row of DOF `dof`. */

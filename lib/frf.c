@@ -155,32 +155,45 @@ int modal_frf_check_spec(const modal_model *m, const modal_frf_spec *spec, const
     return MODAL_OK;
 }
 
+#define CHECK_STACK_N 40 /* 39 DOFs: wheels, body, seats, occupants */
+
 int modal_frf_check_conditioning(const modal_model *m, double rtol, modal_error *err)
 {
     size_t n = m->n;
-    double *S = malloc(n * n * sizeof *S), *d = malloc(n * sizeof *d);
-    if (!S || !d) {
-        free(S);
-        free(d);
-        return modal_error_set(err, MODAL_ENOMEM, "frf: out of memory");
-    }
+    /* the models of modal_model_create fit on the stack, so that a sweep
+     * checks every option without touching the heap (hence the _work calls) */
+    double Sbuf[CHECK_STACK_N * CHECK_STACK_N] = {0}, dbuf[4 * CHECK_STACK_N] = {0};
+    lapack_int ibuf[CHECK_STACK_N] = {0};
+    int heap = n > CHECK_STACK_N;
+    double *S = heap ? malloc(n * n * sizeof *S) : Sbuf;
+    double *d = heap ? malloc(4 * n * sizeof *d) : dbuf; /* scaling, then LAPACK work */
+    lapack_int *iw = heap ? malloc(n * sizeof *iw) : ibuf;
     int st = MODAL_OK;
+    if (!S || !d || !iw) {
+        st = modal_error_set(err, MODAL_ENOMEM, "frf: out of memory");
+        goto cleanup;
+    }
     for (size_t i = 0; i < n; i++)
         d[i] = m->K[i + n * i] > 0.0 ? 1.0 / sqrt(m->K[i + n * i]) : 1.0;
     for (size_t j = 0; j < n; j++)
         for (size_t i = 0; i < n; i++)
             S[i + n * j] = d[i] * m->K[i + n * j] * d[j];
-    double anorm = LAPACKE_dlansy(LAPACK_COL_MAJOR, '1', 'L', (lapack_int)n, S, (lapack_int)n);
+    lapack_int ln = (lapack_int)n;
+    double anorm = LAPACKE_dlansy_work(LAPACK_COL_MAJOR, '1', 'L', ln, S, ln, d + n);
     double rcond = 0.0;
-    if (LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'L', (lapack_int)n, S, (lapack_int)n) == 0 &&
-        LAPACKE_dpocon(LAPACK_COL_MAJOR, 'L', (lapack_int)n, S, (lapack_int)n, anorm, &rcond) == 0 &&
+    if (LAPACKE_dpotrf_work(LAPACK_COL_MAJOR, 'L', ln, S, ln) == 0 &&
+        LAPACKE_dpocon_work(LAPACK_COL_MAJOR, 'L', ln, S, ln, anorm, &rcond, d + n, iw) == 0 &&
         UNIT_ROUNDOFF / rcond > rtol) /* not definite (a free body): the solves say so */
         st = modal_error_set(err, MODAL_EINPUT, "frf: the stiffness matrix is too ill-conditioned "
                              "for a response to %.0e (condition number %.2g after scaling: "
                              "its stiffnesses span too many orders of magnitude for double "
                              "precision, a very stiff spring beside soft ones)", rtol, 1.0 / rcond);
-    free(S);
-    free(d);
+cleanup:
+    if (heap) {
+        free(S);
+        free(d);
+        free(iw);
+    }
     return st;
 }
 

@@ -7,6 +7,11 @@
 #include <complex.h>
 #include <stddef.h>
 
+/* a_w is an integral reported to 4 digits: the response needs 1e-6, not
+ * the 1e-8 default, which saves most direct-solve fallbacks (modal/frf.h);
+ * the conditioning check of modal_comfort_check_modes holds it too */
+#define MODAL_COMFORT_RTOL 1e-6
+
 /* nf (odd >= 3) log-spaced frequencies fmin..fmax (the ends exact) into f,
  * their Simpson weights times f into quad (sum quad[k] g(f[k]) = int g df)
  * and, if w2 is not NULL, |W(f)|^2 of ISO 2631-1 weighting `weighting`

@@ -1,18 +1,35 @@
 /* sweep_eval.c - one sweep option evaluated: model, modes, a_w at every seat
  * and head, optionally the step run and the ride figures (contract in
  * modal/sweep.h).  modal_sweep_evaluate is the one place that computes an
- * option: a faster method only has to replace it. */
+ * option.
+ *
+ * Two paths give the same row.  The fast one (fastride.c: undamped modes
+ * by the same dsygvd call as modal_modes_create, the responses without the
+ * damped eigensolution) gives the frequencies bit for bit and a_w to ~3e-11
+ * relative; it is taken for a linear model when no ride figure is asked
+ * and the model passes what modal_comfort_check_modes checks, decided
+ * without the damped modes: the stiffness conditioning (the same call) and
+ * the damping of every damped mode, from the eigenvalues of the state
+ * matrix alone (LAPACKE_dgeev without vectors on the mirror halves), at
+ * least the grid's resolution limit (with a margin for rounding).  Any
+ * other option, one whose fast evaluation fails or gives a non-finite
+ * value, takes the exact path (modal_modes_create, modal_comfort_evaluate),
+ * which then decides, refuses or marks it unresolved as before. */
 #include "modal/sweep.h"
+#include "sweep_impl.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "modal/frf.h"
 #include "modal/model.h"
 #include "modal/modes.h"
 #include "modal/ride.h"
 #include "modal/road.h"
+#include "fastride_impl.h"
+#include "spectral_impl.h"
 
 /* Largest model: wheels, body (3), seats, 7 parts per occupant. */
 #define MAX_DOFS (MODAL_NWHEELS + 3 + MODAL_NSEATS * 8)
@@ -23,7 +40,17 @@ struct modal_sweep_ws {
     modal_comfort_result cres[MAX_LOCS];
     modal_ride_ws *ride;       /* only when ride figures are asked */
     modal_ride_result rres;
+    modal_fastride_ws *fast;   /* NULL when ride figures are asked */
+    modal_fastride_result fres;
+    int use_fast;              /* 0: every option by the exact path (tests) */
+    double zeta_safe;          /* damping ratio every damped mode must reach */
+    size_t nfast, nexact;      /* options evaluated by each path */
 };
+
+/* Fallback margin over the resolution limit of comfort.c (zeta >= h, the
+ * log step): the halves' eigenvalues differ from the whole model's by
+ * rounding (~1e-12 in zeta here), far inside 0.1 % of h ~ 5e-3. */
+#define ZETA_MARGIN 1.001
 
 /* The ride figures on the sweep's band, grid and road case. */
 static void ride_opts(const modal_sweep_opts *o, modal_ride_opts *r)
@@ -48,7 +75,16 @@ modal_sweep_ws *modal_sweep_ws_create(const modal_sweep_opts *o, modal_error *er
         ride_opts(o, &ro);
         ws->ride = modal_ride_ws_create(MAX_DOFS, &ro);
     }
-    if (!ws || !ws->comfort || (o->ride_figures && !ws->ride)) {
+    if (ws && !o->ride_figures) {
+        ws->fast = modal_fastride_ws_create(&o->comfort, NULL);
+        if (ws->fast) /* frequencies bit for bit as modal_modes_create gives them */
+            modal_fastride_set_method(ws->fast, MODAL_FASTRIDE_FULLMODES);
+        ws->use_fast = 1;
+        ws->zeta_safe = ZETA_MARGIN * log(o->comfort.fmax / o->comfort.fmin) /
+                        (double)(o->comfort.points - 1);
+    }
+    if (!ws || !ws->comfort || (o->ride_figures && !ws->ride) ||
+        (!o->ride_figures && !ws->fast)) {
         modal_sweep_ws_destroy(ws);
         modal_error_set(err, MODAL_ENOMEM, "out of memory for the sweep workspace");
         return NULL;
@@ -62,7 +98,22 @@ void modal_sweep_ws_destroy(modal_sweep_ws *ws)
         return;
     modal_comfort_ws_destroy(ws->comfort);
     modal_ride_ws_destroy(ws->ride);
+    modal_fastride_ws_destroy(ws->fast);
     free(ws);
+}
+
+void modal_sweep_ws_set_fast(modal_sweep_ws *ws, int on)
+{
+    if (ws)
+        ws->use_fast = on && ws->fast;
+}
+
+void modal_sweep_ws_counts(const modal_sweep_ws *ws, size_t *nfast, size_t *nexact)
+{
+    if (nfast)
+        *nfast = ws ? ws->nfast : 0;
+    if (nexact)
+        *nexact = ws ? ws->nexact : 0;
 }
 
 /* The lowest mode the group dominates, as in the summary of `modal modes`.
@@ -114,13 +165,11 @@ static void max_mean(const double *v, size_t n, double *mx, double *mean)
     *mean = cnt ? s / (double)cnt : NAN;
 }
 
-static int comfort_figures(const modal_model *m, const modal_modes *md,
-                           const modal_sweep_opts *o, double v, modal_sweep_ws *ws,
-                           modal_sweep_result *r, modal_error *err)
+/* The DOFs whose a_w a row reports (every seat, the heads of the occupied
+ * seats) into loc, with their slot: 0..3 seat a, 4..7 head a. */
+static size_t comfort_locations(const modal_model *m, int *loc, int *slot)
 {
-    int loc[MAX_LOCS], slot[MAX_LOCS]; /* slot: 0..3 seat a, 4..7 head a */
     size_t nloc = 0;
-    double occupied_seat[MODAL_NSEATS];
     for (int a = 0; a < MODAL_NSEATS; a++) {
         char name[16];
         snprintf(name, sizeof name, "seat%d", a + 1);
@@ -136,6 +185,32 @@ static int comfort_figures(const modal_model *m, const modal_modes *md,
             slot[nloc++] = MODAL_NSEATS + a;
         }
     }
+    return nloc;
+}
+
+/* a_w into the row's seat and head fields, with their maxima and means. */
+static void store_aw(const modal_model *m, const int *slot, const double *aw, size_t nloc,
+                     modal_sweep_result *r)
+{
+    double occupied_seat[MODAL_NSEATS];
+    for (size_t i = 0; i < nloc; i++) {
+        if (slot[i] < MODAL_NSEATS)
+            r->aw_seat[slot[i]] = aw[i];
+        else
+            r->aw_head[slot[i] - MODAL_NSEATS] = aw[i];
+    }
+    for (int a = 0; a < MODAL_NSEATS; a++)
+        occupied_seat[a] = m->occupied[a] ? r->aw_seat[a] : NAN;
+    max_mean(occupied_seat, MODAL_NSEATS, &r->seat_aw_max, &r->seat_aw_mean);
+    max_mean(r->aw_head, MODAL_NSEATS, &r->head_aw_max, &r->head_aw_mean);
+}
+
+static int comfort_figures(const modal_model *m, const modal_modes *md,
+                           const modal_sweep_opts *o, double v, modal_sweep_ws *ws,
+                           modal_sweep_result *r, modal_error *err)
+{
+    int loc[MAX_LOCS], slot[MAX_LOCS];
+    size_t nloc = comfort_locations(m, loc, slot);
     modal_error note;
     if (modal_comfort_check_modes(m, md, ws->comfort, &note) != MODAL_OK) {
         r->aw_unresolved = 1; /* the option's row keeps its modes; a_w stays NaN */
@@ -145,17 +220,43 @@ static int comfort_figures(const modal_model *m, const modal_modes *md,
                                     err);
     if (st != MODAL_OK)
         return st;
-    for (size_t i = 0; i < nloc; i++) {
-        if (slot[i] < MODAL_NSEATS)
-            r->aw_seat[slot[i]] = ws->cres[i].aw;
-        else
-            r->aw_head[slot[i] - MODAL_NSEATS] = ws->cres[i].aw;
-    }
-    for (int a = 0; a < MODAL_NSEATS; a++)
-        occupied_seat[a] = m->occupied[a] ? r->aw_seat[a] : NAN;
-    max_mean(occupied_seat, MODAL_NSEATS, &r->seat_aw_max, &r->seat_aw_mean);
-    max_mean(r->aw_head, MODAL_NSEATS, &r->head_aw_max, &r->head_aw_mean);
+    double aw[MAX_LOCS];
+    for (size_t i = 0; i < nloc; i++)
+        aw[i] = ws->cres[i].aw;
+    store_aw(m, slot, aw, nloc, r);
     return MODAL_OK;
+}
+
+/* The frequencies and a_w by the fast path; 1 if it gave them, 0 if the
+ * option must take the exact path (see the top of this file). */
+static int fast_figures(const modal_model *m, const modal_sweep_opts *o, double v,
+                        modal_sweep_ws *ws, modal_sweep_result *r)
+{
+    int loc[MAX_LOCS], slot[MAX_LOCS];
+    modal_fastride_channel ch[MAX_LOCS];
+    modal_fastride_result *fr = &ws->fres;
+    double zmin = 0.0;
+    size_t nloc = comfort_locations(m, loc, slot);
+    if (!ws->use_fast || m->nonlinear || nloc == 0)
+        return 0;
+    for (size_t i = 0; i < nloc; i++) {
+        modal_fastride_row_dof(loc[i], &ch[i].row);
+        ch[i].deriv = MODAL_ACC;
+        ch[i].weighting = o->comfort.weighting;
+    }
+    if (modal_fastride_evaluate(ws->fast, m, ch, nloc, o->gd0, o->waviness, v, fr, NULL) !=
+            MODAL_OK ||
+        modal_fastride_min_damping(ws->fast, &zmin, NULL) != MODAL_OK || !(zmin >= ws->zeta_safe) ||
+        modal_frf_check_conditioning(m, MODAL_COMFORT_RTOL, NULL) != MODAL_OK)
+        return 0;
+    for (size_t i = 0; i < nloc; i++)
+        if (!isfinite(fr->value[i]))
+            return 0;
+    r->f_bounce_hz = fr->f_bounce_hz;
+    r->f_seat_hz = fr->f_seat_hz;
+    r->f_head_hz = fr->f_head_hz;
+    store_aw(m, slot, fr->value, nloc, r);
+    return 1;
 }
 
 /* The asked ride figures from one modal_ride_evaluate; maxima over the
@@ -236,18 +337,26 @@ int modal_sweep_evaluate(const modal_params *p, const modal_sweep_opts *o,
     modal_modes *md = NULL;
     int st = MODAL_OK;
     modal_model *m = modal_model_create(p, e);
-    if (!m)
+    if (!m) {
         st = e->status != MODAL_OK ? e->status : MODAL_EINTERNAL;
-    if (st == MODAL_OK && !(md = modal_modes_create(m, e)))
-        st = e->status != MODAL_OK ? e->status : MODAL_EINTERNAL;
-    if (st != MODAL_OK)
         goto cleanup;
-    res->f_bounce_hz = mode_frequency(md, MODAL_G_BOUNCE);
-    res->f_seat_hz = mode_frequency(md, MODAL_G_SEAT);
-    res->f_head_hz = mode_frequency(md, MODAL_G_HEAD);
-    st = comfort_figures(m, md, o, v, ws, res, e);
-    if (st == MODAL_OK && o->ride_figures)
-        st = ride_figures(m, md, o, v, ws, res, e);
+    }
+    if (fast_figures(m, o, v, ws, res)) {
+        ws->nfast++;
+    } else {
+        ws->nexact++;
+        clear_result(res); /* nothing of a fast attempt stays */
+        if (!(md = modal_modes_create(m, e))) {
+            st = e->status != MODAL_OK ? e->status : MODAL_EINTERNAL;
+            goto cleanup;
+        }
+        res->f_bounce_hz = mode_frequency(md, MODAL_G_BOUNCE);
+        res->f_seat_hz = mode_frequency(md, MODAL_G_SEAT);
+        res->f_head_hz = mode_frequency(md, MODAL_G_HEAD);
+        st = comfort_figures(m, md, o, v, ws, res, e);
+        if (st == MODAL_OK && o->ride_figures)
+            st = ride_figures(m, md, o, v, ws, res, e);
+    }
     if (st == MODAL_OK && o->with_step)
         st = step_figures(m, o, v, res, e);
 cleanup:

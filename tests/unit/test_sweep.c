@@ -216,7 +216,8 @@ static void eval_params(const modal_params *p, const modal_sweep_opts *o, modal_
     modal_sweep_ws_destroy(ws);
 }
 
-/* The figures are exactly what the modules give when called directly. */
+/* The figures are what the modules give when called directly: the
+ * frequencies bit for bit, a_w to the fast path's accuracy. */
 static void test_evaluate_matches_modules(void **state)
 {
     (void)state;
@@ -240,9 +241,9 @@ static void test_evaluate_matches_modules(void **state)
     modal_comfort_result cr[2];
     assert_int_equal(modal_comfort_evaluate(m, md, loc, 2, modal_iso8608_class_gd("C"), 2.0,
                                             m->speed, cr, cws, &err), MODAL_OK);
-    /* same routine, same inputs; the location set differs, so allow rounding */
-    assert_rel(r.aw_seat[1], cr[0].aw, 1e-12);
-    assert_rel(r.aw_head[2], cr[1].aw, 1e-12);
+    /* the sweep's fast path (test_sweep_fast.c): another algorithm, ~3e-11 */
+    assert_rel(r.aw_seat[1], cr[0].aw, 1e-9);
+    assert_rel(r.aw_head[2], cr[1].aw, 1e-9);
     double mx = 0.0;
     for (int a = 0; a < 4; a++)
         mx = fmax(mx, r.aw_head[a]);
