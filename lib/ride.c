@@ -3,6 +3,7 @@
  * response on the comfort grid, one on the Wf grid for motion sickness,
  * then one spectral integral per row. */
 #include "modal/ride.h"
+#include "ride_impl.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -417,6 +418,18 @@ static void derived(const modal_model *m, const modal_ride_opts *o, modal_ride_r
         if (e && m->static_solved)
             h->suspension_sag = modal_element_compression(e, e->delta_static);
     }
+}
+
+void modal_ride_result_clear(modal_ride_result *r, const modal_model *m, double speed,
+                             double exposure_s)
+{
+    clear_result(r, m, speed, exposure_s);
+}
+
+void modal_ride_result_derive(const modal_model *m, const modal_ride_opts *o,
+                              modal_ride_result *r)
+{
+    derived(m, o, r);
 }
 
 int modal_ride_evaluate(const modal_model *m, const modal_modes *md, double gd0,

@@ -24,11 +24,14 @@
 #include <string.h>
 
 #include "modal/frf.h"
+#include "modal/iso2631.h"
 #include "modal/model.h"
+#include "modal/outputs.h"
 #include "modal/modes.h"
 #include "modal/ride.h"
 #include "modal/road.h"
 #include "fastride_impl.h"
+#include "ride_impl.h"
 #include "spectral_impl.h"
 
 /* Largest model: wheels, body (3), seats, 7 parts per occupant. */
@@ -39,8 +42,9 @@ struct modal_sweep_ws {
     modal_comfort_ws *comfort;
     modal_comfort_result cres[MAX_LOCS];
     modal_ride_ws *ride;       /* only when ride figures are asked */
+    modal_ride_opts ropts;
     modal_ride_result rres;
-    modal_fastride_ws *fast;   /* NULL when ride figures are asked */
+    modal_fastride_ws *fast;
     modal_fastride_result fres;
     int use_fast;              /* 0: every option by the exact path (tests) */
     double zeta_safe;          /* damping ratio every damped mode must reach */
@@ -71,11 +75,10 @@ modal_sweep_ws *modal_sweep_ws_create(const modal_sweep_opts *o, modal_error *er
     if (ws)
         ws->comfort = modal_comfort_ws_create(MAX_DOFS, MAX_LOCS, &o->comfort);
     if (ws && o->ride_figures) {
-        modal_ride_opts ro;
-        ride_opts(o, &ro);
-        ws->ride = modal_ride_ws_create(MAX_DOFS, &ro);
+        ride_opts(o, &ws->ropts);
+        ws->ride = modal_ride_ws_create(MAX_DOFS, &ws->ropts);
     }
-    if (ws && !o->ride_figures) {
+    if (ws) {
         ws->fast = modal_fastride_ws_create(&o->comfort, NULL);
         if (ws->fast) /* frequencies bit for bit as modal_modes_create gives them */
             modal_fastride_set_method(ws->fast, MODAL_FASTRIDE_FULLMODES);
@@ -83,8 +86,7 @@ modal_sweep_ws *modal_sweep_ws_create(const modal_sweep_opts *o, modal_error *er
         ws->zeta_safe = ZETA_MARGIN * log(o->comfort.fmax / o->comfort.fmin) /
                         (double)(o->comfort.points - 1);
     }
-    if (!ws || !ws->comfort || (o->ride_figures && !ws->ride) ||
-        (!o->ride_figures && !ws->fast)) {
+    if (!ws || !ws->comfort || (o->ride_figures && !ws->ride) || !ws->fast) {
         modal_sweep_ws_destroy(ws);
         modal_error_set(err, MODAL_ENOMEM, "out of memory for the sweep workspace");
         return NULL;
@@ -227,47 +229,10 @@ static int comfort_figures(const modal_model *m, const modal_modes *md,
     return MODAL_OK;
 }
 
-/* The frequencies and a_w by the fast path; 1 if it gave them, 0 if the
- * option must take the exact path (see the top of this file). */
-static int fast_figures(const modal_model *m, const modal_sweep_opts *o, double v,
-                        modal_sweep_ws *ws, modal_sweep_result *r)
+/* The ride columns from a ride result; maxima over the occupied seats (the
+ * ride result leaves empty seats NaN) and the wheels. */
+static void ride_columns(const modal_ride_result *rr, modal_sweep_result *r)
 {
-    int loc[MAX_LOCS], slot[MAX_LOCS];
-    modal_fastride_channel ch[MAX_LOCS];
-    modal_fastride_result *fr = &ws->fres;
-    double zmin = 0.0;
-    size_t nloc = comfort_locations(m, loc, slot);
-    if (!ws->use_fast || m->nonlinear || nloc == 0)
-        return 0;
-    for (size_t i = 0; i < nloc; i++) {
-        modal_fastride_row_dof(loc[i], &ch[i].row);
-        ch[i].deriv = MODAL_ACC;
-        ch[i].weighting = o->comfort.weighting;
-    }
-    if (modal_fastride_evaluate(ws->fast, m, ch, nloc, o->gd0, o->waviness, v, fr, NULL) !=
-            MODAL_OK ||
-        modal_fastride_min_damping(ws->fast, &zmin, NULL) != MODAL_OK || !(zmin >= ws->zeta_safe) ||
-        modal_frf_check_conditioning(m, MODAL_COMFORT_RTOL, NULL) != MODAL_OK)
-        return 0;
-    for (size_t i = 0; i < nloc; i++)
-        if (!isfinite(fr->value[i]))
-            return 0;
-    r->f_bounce_hz = fr->f_bounce_hz;
-    r->f_seat_hz = fr->f_seat_hz;
-    r->f_head_hz = fr->f_head_hz;
-    store_aw(m, slot, fr->value, nloc, r);
-    return 1;
-}
-
-/* The asked ride figures from one modal_ride_evaluate; maxima over the
- * occupied seats (the ride result leaves empty seats NaN) and the wheels. */
-static int ride_figures(const modal_model *m, const modal_modes *md, const modal_sweep_opts *o,
-                        double v, modal_sweep_ws *ws, modal_sweep_result *r, modal_error *err)
-{
-    modal_ride_result *rr = &ws->rres;
-    int st = modal_ride_evaluate(m, md, o->gd0, o->waviness, v, rr, ws->ride, err);
-    if (st != MODAL_OK)
-        return st;
     double ssag[MODAL_NWHEELS], mean;
     for (int a = 0; a < MODAL_NSEATS; a++) {
         r->av[a] = rr->seat[a].av_total;
@@ -287,8 +252,150 @@ static int ride_figures(const modal_model *m, const modal_modes *md, const modal
     max_mean(r->suspension_rms, MODAL_NWHEELS, &r->suspension_rms_max, &mean);
     max_mean(r->tyre_load_ratio, MODAL_NWHEELS, &r->tyre_load_ratio_max, &mean);
     max_mean(ssag, MODAL_NWHEELS, &r->suspension_sag_max, &mean);
-    return MODAL_OK;
 }
+
+/* The ride rows behind the sweep's ride columns, as modal_ride_evaluate
+ * builds them (ride.c): av_total needs the seat, floor and rotations, SEAT %
+ * the seat and floor; then seat travel, suspension and tyre force.  The
+ * other figures of modal/ride.h are in no column. */
+enum { RIDE_SEAT, RIDE_FLOOR, RIDE_ROLL, RIDE_PITCH, RIDE_TRAVEL, RIDE_SUSPENSION, RIDE_TYRE,
+       NRIDE };
+static const struct {
+    int family;      /* modal/outputs.h family, -1: the body DOF `dof` */
+    const char *dof;
+    int per_wheel;   /* 1: wheels 1..4, 0: occupied seats (or the body once) */
+    unsigned needed_by;
+    int deriv, weighting;
+} ride_rows[NRIDE] = {
+    [RIDE_SEAT] = {MODAL_OUT_SEAT, NULL, 0, MODAL_RIDE_TOTAL | MODAL_RIDE_SEAT_PCT, MODAL_ACC,
+                   MODAL_WK},
+    [RIDE_FLOOR] = {MODAL_OUT_FLOOR, NULL, 0, MODAL_RIDE_TOTAL | MODAL_RIDE_SEAT_PCT, MODAL_ACC,
+                    MODAL_WK},
+    [RIDE_ROLL] = {-1, "roll", 0, MODAL_RIDE_TOTAL, MODAL_ACC, MODAL_WE},
+    [RIDE_PITCH] = {-1, "pitch", 0, MODAL_RIDE_TOTAL, MODAL_ACC, MODAL_WE},
+    [RIDE_TRAVEL] = {MODAL_OUT_SEAT_TRAVEL, NULL, 0, MODAL_RIDE_TRAVEL, MODAL_DISP, -1},
+    [RIDE_SUSPENSION] = {MODAL_OUT_SUSPENSION, NULL, 1, MODAL_RIDE_SUSPENSION, MODAL_DISP, -1},
+    [RIDE_TYRE] = {MODAL_OUT_TYRE_FORCE, NULL, 1, MODAL_RIDE_TYRE, MODAL_DISP, -1},
+};
+
+static void set_row(const modal_output *y, int deriv, int weighting, modal_fastride_channel *c)
+{
+    memset(c, 0, sizeof *c);
+    c->row.nterm = y->nterm;
+    for (int t = 0; t < y->nterm; t++) {
+        c->row.dof[t] = y->term_dof[t];
+        c->row.cq[t] = y->cq[t];
+        c->row.cv[t] = y->cv[t];
+    }
+    c->row.road = y->road;
+    c->row.du = y->du;
+    c->row.dv = y->dv;
+    c->deriv = deriv;
+    c->weighting = weighting;
+}
+
+/* The ride channels of `figures` into ch, with their row kind and seat or
+ * wheel (1-based; 0: the body); (size_t)-1 if a row is missing. */
+static size_t ride_channels(const modal_model *m, unsigned figures, modal_fastride_channel *ch,
+                            int *kind, int *inst)
+{
+    size_t n = 0;
+    for (int k = 0; k < NRIDE; k++) {
+        if (!(figures & ride_rows[k].needed_by))
+            continue;
+        int count = ride_rows[k].family < 0 ? 1 : ride_rows[k].per_wheel ? MODAL_NWHEELS
+                                                                           : MODAL_NSEATS;
+        for (int i = 1; i <= count; i++) {
+            modal_output y;
+            if (ride_rows[k].family >= 0 && !ride_rows[k].per_wheel && !m->occupied[i - 1])
+                continue;
+            int st = ride_rows[k].family < 0
+                         ? modal_output_lookup(m, ride_rows[k].dof, &y, NULL)
+                         : modal_output_named(m, ride_rows[k].family, i, &y, NULL);
+            if (st != MODAL_OK || n == MODAL_FASTRIDE_MAXCH - 2 * MODAL_NSEATS)
+                return (size_t)-1;
+            set_row(&y, ride_rows[k].deriv, ride_rows[k].weighting, &ch[n]);
+            kind[n] = k;
+            inst[n++] = ride_rows[k].family < 0 ? 0 : i;
+        }
+    }
+    return n;
+}
+
+/* The integrals into a ride result as modal_ride_evaluate stores them. */
+static void ride_store(modal_ride_result *rr, int kind, int inst, double v)
+{
+    switch (kind) {
+    case RIDE_SEAT: rr->seat[inst - 1].aw_seat = v; break;
+    case RIDE_FLOOR: rr->seat[inst - 1].aw_floor = v; break;
+    case RIDE_TRAVEL: rr->seat[inst - 1].travel_rms = v; break;
+    case RIDE_SUSPENSION: rr->wheel[inst - 1].suspension_rms = v; break;
+    case RIDE_TYRE: rr->wheel[inst - 1].tyre_load_rms = v; break;
+    default: /* the body's rotations: the same at every occupied seat */
+        for (int a = 0; a < MODAL_NSEATS; a++)
+            if (rr->seat[a].occupied) {
+                if (kind == RIDE_ROLL)
+                    rr->seat[a].aw_rx = v;
+                else
+                    rr->seat[a].aw_ry = v;
+            }
+    }
+}
+
+/* The frequencies, a_w and ride figures by the fast path; 1 if it gave
+ * them, 0 if the option must take the exact path (see the top of this
+ * file). */
+static int fast_figures(const modal_model *m, const modal_sweep_opts *o, double v,
+                        modal_sweep_ws *ws, modal_sweep_result *r)
+{
+    int loc[MAX_LOCS], slot[MAX_LOCS], kind[MODAL_FASTRIDE_MAXCH], inst[MODAL_FASTRIDE_MAXCH];
+    modal_fastride_channel ch[MODAL_FASTRIDE_MAXCH];
+    modal_fastride_result *fr = &ws->fres;
+    double zmin = 0.0;
+    size_t nloc = comfort_locations(m, loc, slot), nride = 0;
+    if (!ws->use_fast || m->nonlinear || nloc == 0)
+        return 0;
+    for (size_t i = 0; i < nloc; i++) {
+        modal_fastride_row_dof(loc[i], &ch[i].row);
+        ch[i].deriv = MODAL_ACC;
+        ch[i].weighting = o->comfort.weighting;
+    }
+    if (o->ride_figures &&
+        (nride = ride_channels(m, o->ride_figures, ch + nloc, kind, inst)) == (size_t)-1)
+        return 0;
+    if (modal_fastride_evaluate(ws->fast, m, ch, nloc + nride, o->gd0, o->waviness, v, fr,
+                                NULL) != MODAL_OK ||
+        modal_fastride_min_damping(ws->fast, &zmin, NULL) != MODAL_OK || !(zmin >= ws->zeta_safe) ||
+        modal_frf_check_conditioning(m, MODAL_COMFORT_RTOL, NULL) != MODAL_OK)
+        return 0;
+    for (size_t i = 0; i < nloc + nride; i++)
+        if (!isfinite(fr->value[i]))
+            return 0;
+    r->f_bounce_hz = fr->f_bounce_hz;
+    r->f_seat_hz = fr->f_seat_hz;
+    r->f_head_hz = fr->f_head_hz;
+    store_aw(m, slot, fr->value, nloc, r);
+    if (o->ride_figures) {
+        modal_ride_result *rr = &ws->rres;
+        modal_ride_result_clear(rr, m, v, ws->ropts.exposure_s);
+        for (size_t i = 0; i < nride; i++)
+            ride_store(rr, kind[i], inst[i], fr->value[nloc + i]);
+        modal_ride_result_derive(m, &ws->ropts, rr);
+        ride_columns(rr, r);
+    }
+    return 1;
+}
+
+/* The asked ride figures from one modal_ride_evaluate (the exact path). */
+static int ride_figures(const modal_model *m, const modal_modes *md, const modal_sweep_opts *o,
+                        double v, modal_sweep_ws *ws, modal_sweep_result *r, modal_error *err)
+{
+    int st = modal_ride_evaluate(m, md, o->gd0, o->waviness, v, &ws->rres, ws->ride, err);
+    if (st == MODAL_OK)
+        ride_columns(&ws->rres, r);
+    return st;
+}
+
 
 /* Peak |a| over the heads in the paper's step run. */
 static int step_figures(const modal_model *m, const modal_sweep_opts *o, double v,

@@ -3,12 +3,13 @@
  * path (modal_modes_create + modal_comfort_evaluate) gives, and the fast
  * path leaves to the exact one every option it cannot decide: lightly
  * damped or undamped modes (the a_w refused as unresolved), an
- * ill-conditioned stiffness, cubic springs, ride figures.
+ * ill-conditioned stiffness, cubic springs.
  *
  * Tolerances: the frequencies come from the same dsygvd call on the same
  * matrix, so they are compared bit for bit; a_w by another algorithm
  * (condensation and small solves instead of the damped modes) agrees to
  * ~3e-11 relative (fastride.c), asserted to 1e-9. */
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -101,6 +102,37 @@ static void same_row(const modal_sweep_result *rf, const modal_sweep_result *re,
         fail_msg("%s: unresolved %d, exact path %d", car, rf->aw_unresolved, re->aw_unresolved);
 }
 
+/* The ride columns: the fast path solves the responses directly, the
+ * exact one sums damped modes (modal_frf_modal); they agree to ~1.2e-12
+ * on the random cars below, asserted to RIDE_RTOL.  The statics are the
+ * same numbers. */
+#define RIDE_RTOL 1e-9
+
+static void same_ride(const modal_sweep_result *rf, const modal_sweep_result *re,
+                      const char *car)
+{
+    const double *f[] = {rf->av, rf->seat_pct, rf->travel_rms, rf->suspension_rms,
+                         rf->tyre_load_ratio};
+    const double *e[] = {re->av, re->seat_pct, re->travel_rms, re->suspension_rms,
+                         re->tyre_load_ratio};
+    static const char *const what[] = {"av", "seat_pct", "travel_rms", "suspension_rms",
+                                       "tyre_load_ratio"};
+    for (int k = 0; k < 5; k++)
+        for (int a = 0; a < 4; a++)
+            same_value(f[k][a], e[k][a], RIDE_RTOL, what[k], car);
+    same_value(rf->av_max, re->av_max, RIDE_RTOL, "av_max", car);
+    same_value(rf->seat_pct_max, re->seat_pct_max, RIDE_RTOL, "seat_pct_max", car);
+    same_value(rf->travel_rms_max, re->travel_rms_max, RIDE_RTOL, "travel_rms_max", car);
+    same_value(rf->suspension_rms_max, re->suspension_rms_max, RIDE_RTOL, "suspension_rms_max",
+               car);
+    same_value(rf->tyre_load_ratio_max, re->tyre_load_ratio_max, RIDE_RTOL,
+               "tyre_load_ratio_max", car);
+    for (int a = 0; a < 4; a++)
+        same_value(rf->sag[a], re->sag[a], 0.0, "sag", car);
+    same_value(rf->sag_max, re->sag_max, 0.0, "sag_max", car);
+    same_value(rf->suspension_sag_max, re->suspension_sag_max, 0.0, "suspension_sag_max", car);
+}
+
 /* ---- the same rows -------------------------------------------------------- */
 
 /* Cars the sweep meets: the paper's, each design key varied, asymmetric
@@ -125,25 +157,32 @@ static void test_named_cars_equal(void **state)
     };
     static const int weightings[] = {MODAL_WK, MODAL_WD, -1};
     for (int rc = 0; rc < 2; rc++)
-        for (size_t wg = 0; wg < sizeof weightings / sizeof weightings[0]; wg++) {
+        for (size_t wg = 0; wg < sizeof weightings / sizeof weightings[0] + 2; wg++) {
             modal_sweep_opts o;
             modal_sweep_opts_default(&o);
             o.comfort.road_case = rc ? MODAL_ROAD_INDEPENDENT : MODAL_ROAD_SAME;
-            o.comfort.weighting = weightings[wg];
+            o.comfort.weighting = weightings[wg % 3];
+            if (wg >= 3) /* the ride columns: all, or some */
+                o.ride_figures = wg == 3 ? MODAL_RIDE_ALL
+                                         : MODAL_RIDE_SEAT_PCT | MODAL_RIDE_TYRE;
             pair w;
             pair_create(&w, &o);
             for (size_t c = 0; c < sizeof cars / sizeof cars[0]; c++) {
                 char car[160];
-                snprintf(car, sizeof car, "car %zu (%s), road case %d, weighting %d", c,
-                         cars[c][0] ? cars[c][0] : "paper", rc, weightings[wg]);
+                snprintf(car, sizeof car, "car %zu (%s), road case %d, weighting %d, ride %u", c,
+                         cars[c][0] ? cars[c][0] : "paper", rc, o.comfort.weighting,
+                         o.ride_figures);
                 modal_params *p = params_with(cars[c]);
                 modal_sweep_result rf, re;
                 int fast = evaluate_both(p, &o, &w, &rf, &re);
                 if (!fast)
                     fail_msg("%s took the exact path", car);
                 same_row(&rf, &re, car);
+                same_ride(&rf, &re, car);
                 assert_false(rf.aw_unresolved);
                 assert_true(rf.aw_seat[0] > 0.0);
+                if (o.ride_figures == MODAL_RIDE_ALL)
+                    assert_true(rf.suspension_rms_max > 0.0 && rf.travel_rms_max > 0.0);
                 modal_params_destroy(p);
             }
             size_t nf, ne;
@@ -169,6 +208,7 @@ static void test_random_cars_equal(void **state)
     unsigned long long s = 12345;
     modal_sweep_opts o;
     modal_sweep_opts_default(&o);
+    o.ride_figures = MODAL_RIDE_ALL;
     pair w;
     pair_create(&w, &o);
     size_t nfast = 0;
@@ -188,6 +228,7 @@ static void test_random_cars_equal(void **state)
         modal_sweep_result rf, re;
         nfast += (size_t)evaluate_both(p, &o, &w, &rf, &re);
         same_row(&rf, &re, name);
+        same_ride(&rf, &re, name);
         modal_params_destroy(p);
     }
     assert_true(nfast >= 140); /* the design cars are damped well enough */
@@ -270,7 +311,7 @@ static void test_undamped_and_ill_conditioned(void **state)
     pair_destroy(&w);
 }
 
-/* Cubic springs and ride figures take the exact path. */
+/* Cubic springs take the exact path; ride figures do not. */
 static void test_exact_path_cases(void **state)
 {
     (void)state;
@@ -288,10 +329,14 @@ static void test_exact_path_cases(void **state)
 
     o.ride_figures = MODAL_RIDE_ALL;
     pair_create(&w, &o);
-    p = modal_params_create();
+    p = params_with(cubic);
     assert_false(evaluate_both(p, &o, &w, &rf, &re));
-    same_row(&rf, &re, "ride figures");
+    same_row(&rf, &re, "cubic suspension, ride figures");
     assert_true(isfinite(rf.av_max) && rf.av_max == re.av_max);
+    modal_params_destroy(p);
+    p = modal_params_create();
+    assert_true(evaluate_both(p, &o, &w, &rf, &re));
+    same_ride(&rf, &re, "ride figures");
     modal_params_destroy(p);
     pair_destroy(&w);
 }
