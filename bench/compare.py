@@ -6,7 +6,9 @@
 
 Every check prints one line "agree  WHAT  worst error <= tolerance" or
 "DIFFER ..."; the exit status is 1 if any check differs.  Then the timing
-table, the ratio SciPy/modal, and the three targets of the benchmark.
+table and the ratio SciPy/modal in-process; the whole processes (cmd.json of
+time_commands.py: the four commands beside SciPy as a process, start-up,
+the floor, memory, sweeps); and every target, met or MISSED.
 
 Tolerances, and why:
   undamped frequencies   1e-9 relative: both solve K phi = w^2 M phi with a
@@ -143,6 +145,92 @@ def timings(py, c):
     return total_p / total_c
 
 
+def count_numbers(path):
+    """Numbers in a CSV file (fields of the lines after the header)."""
+    n, first = 0, True
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#"):
+                continue
+            if first:
+                first = False
+                continue
+            n += line.count(",") + 1
+    return n
+
+
+def fmt_s(t):
+    return "FAILED" if t is None else "%9.1f ms" % (1e3 * t)
+
+
+def processes(d, c, cmd):
+    """The whole-process section: the four commands beside SciPy as a process,
+    start-up, the floor, memory, sweeps; returns its targets."""
+    print("\n  whole processes, wall clock, medians of %d interleaved rounds (SciPy: %d), "
+          "load average %.2f before, %.2f after:"
+          % (cmd["rounds"], cmd["scipy_rounds"], cmd["load_before"][0], cmd["load_after"][0]))
+    wl = cmd["workload"]
+    for name in ("modes", "frf", "comfort", "step"):
+        w = wl[name]
+        print("  %-74s %s  %5.1f MB  %7d numbers" % (w["command"], fmt_s(w["seconds"]),
+                                                   (w["max_rss_kb"] or 0) / 1024.0, w["numbers"]))
+    secs = [wl[n]["seconds"] for n in ("modes", "frf", "comfort", "step")]
+    total = None if None in secs else sum(secs)
+    print("  %-74s %s" % ("the four commands", fmt_s(total)))
+    print("  %-74s %s" % (cmd["scipy_command"], fmt_s(cmd["scipy_s"])))
+    hello, version = cmd.get("hello_s"), cmd.get("version_s")
+    print("  %-74s %s" % ("static C hello world (cc -static -O2)", fmt_s(hello)))
+    print("  %-74s %s" % ("modal --version", fmt_s(version)))
+    targets = []
+    if total and cmd["scipy_s"]:
+        r = cmd["scipy_s"] / total
+        print("  SciPy as a process / the four commands: %.1fx" % r)
+        targets.append(("four commands >= 30x faster than SciPy (processes)", "%.1fx" % r,
+                        r >= 30.0))
+    if hello and version:
+        r = version / hello
+        targets.append(("modal --version within 2x of a static hello", "%.2fx" % r, r <= 2.0))
+    # the floor: four static starts, the warm numerics of bench_modal, and
+    # every printed number at the cost per number of modal's fastest writer
+    # (the step run's CSV, modal_sim_csv, as bench_modal times it)
+    ts, sp = c["seconds"], c["seconds_step_split"]
+    per_number = sp["step_csv"] / count_numbers(os.path.join(d, "c_step.csv"))
+    numerics = 4 * ts["model"] + 3 * ts["modes"] + ts["frf"] + ts["comfort"] + sp["step_sim"]
+    nums = sum(wl[n]["numbers"] for n in wl)
+    if hello and total:
+        floor = 4 * hello + numerics + nums * per_number
+        print("  floor: 4 x start %.2f ms + numerics %.2f ms (4 x model, 3 x modes, response, "
+              "comfort, step integration, in-process warm) + %d numbers x %.1f ns = %.1f ms; "
+              "the four commands take %.2fx it"
+              % (1e3 * hello, 1e3 * numerics, nums, 1e9 * per_number, 1e3 * floor, total / floor))
+        targets.append(("four commands within 1.3x of the floor", "%.2fx" % (total / floor),
+                        total / floor <= 1.3))
+    peak = max((wl[n]["max_rss_kb"] or 0) for n in wl) / 1024.0
+    targets.append(("peak memory of the four commands < 20 MB", "%.1f MB" % peak, peak < 20.0))
+    s25, s100 = cmd["step_rss_kb"]["25"], cmd["step_rss_kb"]["100"]
+    if s25 and s100:
+        print("  modal step --duration 25: %.1f MB, --duration 100: %.1f MB (max RSS)"
+              % (s25 / 1024.0, s100 / 1024.0))
+        targets.append(("step memory flat in its length (100 s <= 1.1 x 25 s)",
+                        "%.2fx" % (s100 / s25), s100 <= 1.1 * s25))
+    sw = cmd.get("sweeps", {})
+    t1, t2, g2 = sw.get("sweep1000_t1"), sw.get("sweep1000_t2"), sw.get("grid100x100_t2")
+    print("  modal sweep --vary seat.stiffness=8000:30000:1000 --format csv: --threads 1 %s, "
+          "--threads 2 %s" % (fmt_s(t1).strip(), fmt_s(t2).strip()))
+    print("  modal sweep --vary seat.stiffness=8000:30000:100 --vary seat.damping=100:1500:100 "
+          "--threads 2: %s" % fmt_s(g2).strip())
+    if t2:
+        targets.append(("1000-option sweep < 0.5 s on 2 threads", "%.3f s" % t2, t2 < 0.5))
+    if t1 and t2:
+        targets.append(("1000-option sweep >= 1.8x from 1 to 2 threads", "%.2fx" % (t1 / t2),
+                        t1 / t2 >= 1.8))
+    if g2:
+        targets.append(("100 x 100 grid < 5 s on 2 threads", "%.2f s" % g2, g2 < 5.0))
+    for name, t in cmd.get("commands", {}).items():
+        print("  %-74s %s" % (name + " (best of 3)", fmt_s(t)))
+    return targets
+
+
 def main():
     d = sys.argv[1]
     py = json.load(open(os.path.join(d, "py.json")))
@@ -157,7 +245,8 @@ def main():
         compare_step(d, py, c)
     ratio = timings(py, c)
     targets = []
-    targets.append(("standard workload >= 50x faster than SciPy", "%.0fx" % ratio, ratio >= 50))
+    targets.append(("standard workload >= 50x faster than SciPy (in-process)", "%.0fx" % ratio,
+                    ratio >= 50))
     rd = c.get("ride")
     if rd:
         # the new figures on one road against what `modal comfort` costs
@@ -180,7 +269,7 @@ def main():
               % (sw["options"], est))
         if not sw["identical"]:
             check("sweep rows, 1 thread == 2 threads", 1.0, 0.0)
-        targets.append(("sweep of %d options < 2 s on two cores" % sw["options"],
+        targets.append(("sweep of %d options < 2 s on two cores (in-process)" % sw["options"],
                         "%.3f s" % sw["seconds_2_threads"], sw["seconds_2_threads"] < 2.0))
     swr = c.get("sweep_ride")
     if sw and swr:
@@ -197,16 +286,13 @@ def main():
                         op["seconds"] < 0.5))
     cmd_path = os.path.join(d, "cmd.json")
     if os.path.exists(cmd_path):
-        cmd = json.load(open(cmd_path))
-        print("\n  commands (wall clock, best of 5, process start included):")
-        for name, t in cmd.items():
-            print("  %-58s %s" % (name, "FAILED" if t is None else "%8.1f ms" % (1e3 * t)))
+        targets += processes(d, c, json.load(open(cmd_path)))
     mb = c["peak_rss_kb"] / 1024.0
-    print("  peak memory (max RSS) of the standard workload: %.1f MB" % mb)
-    targets.append(("peak memory of the standard workload < 20 MB", "%.1f MB" % mb, mb < 20.0))
+    print("  peak memory (max RSS) of bench_modal, the standard workload in one process: %.1f MB"
+          % mb)
     print("\n  targets:")
     for name, val, ok in targets:
-        print("  %-6s %-46s %s" % ("met" if ok else "MISSED", name, val))
+        print("  %-6s %-54s %s" % ("met" if ok else "MISSED", name, val))
     if FAILED:
         print("\nbench: FAILED: the implementations disagree: " + "; ".join(FAILED))
         return 1

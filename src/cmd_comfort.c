@@ -9,6 +9,7 @@
 #include "cli.h"
 #include "cli_json.h"
 #include "cli_notes.h"
+#include "cli_number.h"
 #include "cmds.h"
 #include "modal/comfort.h"
 #include "modal/frf.h"
@@ -326,10 +327,16 @@ static void write_csv(FILE *f, const modal_model *m, const cli_opts *o, const co
     for (size_t s = 0; s < r->nspeed; s++)
         for (size_t l = 0; l < r->nloc; l++) {
             const modal_comfort_result *x = r->res + s * r->nloc + l;
-            if (multi)
-                fprintf(f, "%.10g,", r->speed[s]);
+            if (multi) {
+                cli_put_g10(f, r->speed[s]);
+                fputc(',', f);
+            }
             const char *lab = label_of(m, o, r, l, x->aw, label, sizeof label);
-            fprintf(f, "%s,%.10g,%.10g,%s\n", r->loc[l].name, x->aw, x->rms, lab ? lab : "");
+            fprintf(f, "%s,", r->loc[l].name);
+            cli_put_g10(f, x->aw);
+            fputc(',', f);
+            cli_put_g10(f, x->rms);
+            fprintf(f, ",%s\n", lab ? lab : "");
         }
 }
 

@@ -8,6 +8,7 @@
 
 #include "cli.h"
 #include "cli_guard.h"
+#include "cli_number.h"
 #include "cli_plot.h"
 #include "plot_job.h"
 #include "cmds.h"
@@ -256,7 +257,7 @@ static void write_csv(FILE *f, const compare_cli *s, size_t best)
             double v = modal_sweep_criterion_value(&s->res[d], c);
             fputc(',', f);
             if (!isnan(v))
-                fprintf(f, "%.10g", v);
+                cli_put_g10(f, v);
         }
         fprintf(f, ",%d\n", d == best);
     }

@@ -8,6 +8,7 @@
 #include "cli.h"
 #include "cli_json.h"
 #include "cli_notes.h"
+#include "cli_number.h"
 #include "cli_table.h"
 #include "cmds.h"
 #include "modal/frf.h"
@@ -359,16 +360,16 @@ static void write_csv(FILE *f, const frf_result *r)
             }
     fputc('\n', f);
     for (size_t k = 0; k < r->nf; k++) {
-        fprintf(f, "%.10g", r->f[k]);
+        cli_put_g10(f, r->f[k]);
         for (size_t o = 0; o < r->nout; o++)
             for (size_t t = 0; t < r->ninp; t++) {
                 double a = mag_of(r, k, o, t), p = phase_of(r, k, o, t);
                 fputc(',', f);
                 if (isfinite(a))
-                    fprintf(f, "%.10g", a);
+                    cli_put_g10(f, a);
                 fputc(',', f);
                 if (isfinite(p))
-                    fprintf(f, "%.10g", p);
+                    cli_put_g10(f, p);
             }
         fputc('\n', f);
     }

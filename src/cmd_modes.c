@@ -7,6 +7,7 @@
 #include "cli.h"
 #include "cli_json.h"
 #include "cli_notes.h"
+#include "cli_number.h"
 #include "modal/noise.h"
 #include "cmds.h"
 
@@ -175,15 +176,17 @@ static int write_csv(FILE *f, const modal_modes *md, int energy, const cli_notes
             fprintf(f, ",e_%s", modal_group_name(g));
     fputc('\n', f);
     for (size_t k = 0; k < md->n; k++) {
-        fprintf(f, "%zu,%.10g,", k + 1, md->f_hz[k]);
+        fprintf(f, "%zu,", k + 1);
+        cli_put_g10(f, md->f_hz[k]);
+        fputc(',', f);
         if (!isnan(md->f_damped_hz[k]))
-            fprintf(f, "%.10g", md->f_damped_hz[k]);
+            cli_put_g10(f, md->f_damped_hz[k]);
         fputc(',', f);
         if (!isnan(md->wn_hz[k]))
-            fprintf(f, "%.10g", md->wn_hz[k]);
+            cli_put_g10(f, md->wn_hz[k]);
         fputc(',', f);
         if (!isnan(md->zeta[k]))
-            fprintf(f, "%.10g", md->zeta[k]);
+            cli_put_g10(f, md->zeta[k]);
         fprintf(f, ",%s,%.6f", modal_group_name(md->group[k]), share(md, k));
         if (energy)
             for (int g = 0; g < MODAL_NGROUPS; g++)

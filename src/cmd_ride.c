@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "cli_number.h"
 #include "cmds.h"
 #include "modal/comfort.h"
 #include "modal/frf.h"
@@ -434,9 +435,11 @@ static void write_csv(FILE *f, const modal_ride_result *r, const ride_cli *rc)
                 snprintf(loc, sizeof loc, "%s%d", d->loc, a);
                 double v = row_value(d, wheel ? (const void *)&r->wheel[a - 1]
                                               : (const void *)&r->seat[a - 1]);
-                if (wanted(rc, d->q, loc) && isfinite(v))
-                    fprintf(f, "%s,%s,%.10g,%s\n", modal_ride_quantity_name(d->q), loc, v,
-                            d->unit);
+                if (wanted(rc, d->q, loc) && isfinite(v)) {
+                    fprintf(f, "%s,%s,", modal_ride_quantity_name(d->q), loc);
+                    cli_put_g10(f, v);
+                    fprintf(f, ",%s\n", d->unit);
+                }
             }
         }
 }

@@ -6,6 +6,7 @@
 #include "cli.h"
 #include "cli_json.h"
 #include "cli_notes.h"
+#include "cli_number.h"
 #include "cli_range.h"
 #include "cli_table.h"
 #include "cmds.h"
@@ -151,13 +152,17 @@ static int write_csv(FILE *f, const modal_model *m, const modal_modes *md, const
     for (size_t j = 0; j < nk; j++)
         fprintf(f, ",mode%zu", list[j] + 1);
     fputs("\nf_undamped_hz", f);
-    for (size_t j = 0; j < nk; j++)
-        fprintf(f, ",%.10g", md->f_hz[list[j]]);
+    for (size_t j = 0; j < nk; j++) {
+        fputc(',', f);
+        cli_put_g10(f, md->f_hz[list[j]]);
+    }
     fputc('\n', f);
     for (size_t i = 0; i < m->n; i++) {
         fputs(m->dofs[i].name, f);
-        for (size_t j = 0; j < nk; j++)
-            fprintf(f, ",%.10g", shape(md, i, list[j], sign));
+        for (size_t j = 0; j < nk; j++) {
+            fputc(',', f);
+            cli_put_g10(f, shape(md, i, list[j], sign));
+        }
         fputc('\n', f);
     }
     return 0;

@@ -2,6 +2,7 @@
  * in sweep_choice.h). */
 #include "sweep_choice.h"
 
+#include "cli_number.h"
 #include "sweep_json.h"
 
 #include <math.h>
@@ -76,13 +77,15 @@ void sweep_csv_header(FILE *f, const sweep_choice *ch, const char *const *keys, 
 void sweep_csv_row(FILE *f, const sweep_choice *ch, const double *keyvals, size_t nkeys,
                    const modal_sweep_result *r, int feasible, int mark)
 {
-    for (size_t a = 0; a < nkeys; a++)
-        fprintf(f, "%.10g,", keyvals[a]);
+    for (size_t a = 0; a < nkeys; a++) {
+        cli_put_g10(f, keyvals[a]);
+        fputc(',', f);
+    }
     for (size_t c = 0; c < ch->ncols; c++) {
         double v = modal_sweep_criterion_value(r, ch->cols[c]);
         fputs(c ? "," : "", f);
         if (!isnan(v))
-            fprintf(f, "%.10g", v);
+            cli_put_g10(f, v);
     }
     if (ch->ncons)
         fprintf(f, ",%d", feasible);
@@ -98,8 +101,8 @@ double sweep_round(double v)
 {
     if (!isfinite(v))
         return v;
-    char buf[32];
-    snprintf(buf, sizeof buf, "%.10g", v);
+    char buf[CLI_G10_MAX];
+    cli_g10(buf, v);
     return strtod(buf, NULL);
 }
 

@@ -4,7 +4,7 @@
 set -u
 pkgs="build-essential pkg-config python3 liblapacke-dev libopenblas-dev libopenblas-pthread-dev libfftw3-dev libinih-dev libjansson-dev libnlopt-dev cmake dpkg-dev libcmocka-dev gnuplot-nox groff-base"
 case "${1:-build}" in
-  bench) pkgs="$pkgs python3-scipy python3-numpy" ;;
+  bench) pkgs="$pkgs python3-scipy python3-numpy time" ;;
   fuzz) pkgs="$pkgs clang libclang-rt-14-dev" ;;
   cluster) pkgs="$pkgs parallel munge slurmctld slurmd slurm-client" ;;
 esac
