@@ -1,5 +1,5 @@
-/* fastride.c - prototype of the per-option evaluation of a sweep (issue 14);
- * contract in fastride_impl.h.  Not wired into lib/sweep_eval.c yet.
+/* fastride.c - the per-option evaluation of a sweep's fast path
+ * (lib/sweep_eval.c decides when it applies); contract in fastride_impl.h.
  *
  * What it does, per option (model m built as today):
  * 1. Mirror split.  The candidate map pairs corner a with 5 - a (the DOF
@@ -62,6 +62,19 @@
  *   occupant varied (its table rebuilt every option)       4.8 M   0.34 ms
  * No allocation per call (valgrind: the same 119 allocations for 1 and 20
  * evaluations); about 1.6 MB per workspace, allocated at create.
+ *
+ * In the sweep (sweep_eval.c: FULLMODES, then the damping ratios of the
+ * damped modes by modal_fastride_min_damping, which decide whether the
+ * grid resolves every mode): 8.1 M instructions per option of a seat sweep
+ * (callgrind, 100 -> 1000 options of `modal sweep --threads 1`): this
+ * evaluation 3.75 M, the damped eigenvalues of the halves (dgeev without
+ * vectors, 40 and 38 states) 3.6 M, the model 0.57 M.  For the damping a
+ * bound without eigenvalues was tried and is not used: Gershgorin discs of
+ * the quadratic problem in the undamped modal basis (lambda^2 + lambda
+ * Phi^T C Phi + Omega^2) give a lower bound (c_kk - sum_j |c_kj|) / 2 w_k
+ * on the damping ratio near mode k, negative for 20 of the paper car's 39
+ * modes (its occupants' damping is far from proportional), so it would
+ * send every option to dgeev anyway.
  *
  * Measured and not taken:
  *   - dgeev on the symmetric half only (40 states) through the existing

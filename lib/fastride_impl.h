@@ -1,9 +1,10 @@
-/* fastride_impl.h - private: a prototype of the per-option evaluation of a
- * sweep (issue 14): the lowest bounce, seat and head frequencies and any set
- * of spectral figures (a_w, r.m.s.) of linear outputs on an ISO 8608 road,
- * to the accuracy of modal_comfort_evaluate at a fraction of its cost.  Not
- * wired into the sweep yet; the design, the measurements and what did not
- * help are in the comment at the top of fastride.c.
+/* fastride_impl.h - private: the per-option evaluation of a sweep's fast
+ * path (sweep_eval.c): the lowest bounce, seat and head frequencies and any
+ * set of spectral figures (a_w, r.m.s.) of linear outputs on an ISO 8608
+ * road, to the accuracy of modal_comfort_evaluate at a fraction of its
+ * cost, and the damping ratios of the damped modes from eigenvalues alone.
+ * The design, the measurements and what did not help are in the comment at
+ * the top of fastride.c.
  *
  * One workspace per worker thread, allocated once (no allocation per call):
  *     ws = modal_fastride_ws_create(&comfort_opts, err);

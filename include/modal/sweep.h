@@ -19,6 +19,14 @@
  *     the comfort band and grid, ISO 2631-1 weightings whatever the
  *     comfort weighting): total value, SEAT %, seat travel, suspension
  *     travel, tyre load ratio and the static sags.
+ * These are the definitions; a linear model whose damped modes are all
+ * resolved by the grid is computed without its damped eigensolution (the
+ * mirror halves of a left/right-symmetric car, the occupants condensed onto
+ * their seats, small solves per frequency: lib/fastride.c), which gives the
+ * frequencies bit for bit and a_w and the ride figures within 1e-9
+ * relative of the definitions (~3e-11 measured); any other option (cubic
+ * springs, a mode lighter damped than the grid resolves, an ill-conditioned
+ * stiffness) is computed as defined above.
  * Which columns an evaluation fills depends on the options
  * (modal_sweep_criterion_available): the mode frequencies and a_w always,
  * head_acc_peak with the step run, a ride column when its figures are
