@@ -177,16 +177,20 @@ def processes(d, c, cmd):
     secs = [wl[n]["seconds"] for n in ("modes", "frf", "comfort", "step")]
     total = None if None in secs else sum(secs)
     print("  %-74s %s" % ("the four commands", fmt_s(total)))
-    print("  %-74s %s" % (cmd["scipy_command"], fmt_s(cmd["scipy_s"])))
+    print("  %-74s %s" % (cmd["scipy_as_named_command"] + " (the workload 3 times)",
+                          fmt_s(cmd["scipy_as_named_s"])))
+    print("  %-74s %s" % (cmd["scipy_command"] + " (once)", fmt_s(cmd["scipy_s"])))
     hello, version = cmd.get("hello_s"), cmd.get("version_s")
     print("  %-74s %s" % ("static C hello world (cc -static -O2)", fmt_s(hello)))
     print("  %-74s %s" % ("modal --version", fmt_s(version)))
     targets = []
-    if total and cmd["scipy_s"]:
-        r = cmd["scipy_s"] / total
-        print("  SciPy as a process / the four commands: %.1fx" % r)
-        targets.append(("four commands >= 30x faster than SciPy (processes)", "%.1fx" % r,
-                        r >= 30.0))
+    if total and cmd["scipy_s"] and cmd["scipy_as_named_s"]:
+        r, r1 = cmd["scipy_as_named_s"] / total, cmd["scipy_s"] / total
+        print("  SciPy as a process / the four commands: %.1fx (%.1fx against one pass)" % (r, r1))
+        targets.append(("four commands >= 30x faster than `python3 bench/scipy_modal.py`",
+                        "%.1fx" % r, r >= 30.0))
+        targets.append(("the same against one pass of it (--repeat 1)", "%.1fx" % r1,
+                        r1 >= 30.0))
     if hello and version:
         r = version / hello
         targets.append(("modal --version within 2x of a static hello", "%.2fx" % r, r <= 2.0))

@@ -12,10 +12,11 @@ all of them alike:
     `modal frf PARAMS --fmin 0.1 --fmax 100 --points 2000 --format csv`,
     `modal comfort PARAMS --road C --speed 20 --format csv`,
     `modal step PARAMS --format csv`;
-  - the SciPy implementation as a whole process, imports included:
-    `python3 bench/scipy_modal.py PARAMS --repeat 1` (one pass of the same
-    workload; its default --repeat 3 would do it three times), in fewer
-    rounds (it takes about a second).
+  - the SciPy implementation as a whole process, imports included, in fewer
+    rounds (it takes a second or two): as the target names it,
+    `python3 bench/scipy_modal.py PARAMS` (its default --repeat 3 runs the
+    workload three times and reports the median), and one pass of the same
+    workload, `... --repeat 1`, the like-for-like figure.
 Medians of the rounds; the peak RSS of each command (GNU time, apart from
 the timed runs); how many numbers each command prints (its CSV fields), for
 the floor that compare.py estimates.  Then the step run's memory at 25 s and 100 s of simulated time,
@@ -98,25 +99,30 @@ def main():
         ("comfort", [modal, "comfort", params, "--road", "C", "--speed", "20", "--format", "csv"]),
         ("step", [modal, "step", params, "--format", "csv"]),
     ]
-    scipy = ["/usr/bin/python3", os.path.join(here, "scipy_modal.py"), params, "--repeat", "1"]
+    # the SciPy implementation as the target names it (its default --repeat 3:
+    # the workload three times, the median reported) and one pass of it
+    scipy_as_named = ["/usr/bin/python3", os.path.join(here, "scipy_modal.py"), params]
+    scipy = scipy_as_named + ["--repeat", "1"]
     exe = hello(tmp)
     starts = ([("hello", [exe])] if exe else []) + [("version", [modal, "--version"])]
     times = {name: [] for name, _ in starts + workload}
-    times["scipy"] = []
+    times["scipy"], times["scipy_as_named"] = [], []
     env_py = dict(os.environ, OPENBLAS_NUM_THREADS="1")
     for r in range(ROUNDS):
         for name, argv in starts + workload:
             times[name].append(run(argv))
         if r % PY_EVERY == 0:
-            t0 = time.perf_counter()
-            p = subprocess.run(scipy, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
-                               stdin=subprocess.DEVNULL, env=env_py)
-            times["scipy"].append(time.perf_counter() - t0 if p.returncode == 0 else None)
-            if p.returncode != 0:
-                print("bench: FAILED: %s: %s" % (" ".join(scipy), p.stderr.decode()[:300]),
-                      file=sys.stderr)
+            for key, argv in (("scipy", scipy), ("scipy_as_named", scipy_as_named)):
+                t0 = time.perf_counter()
+                p = subprocess.run(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                                   stdin=subprocess.DEVNULL, env=env_py)
+                times[key].append(time.perf_counter() - t0 if p.returncode == 0 else None)
+                if p.returncode != 0:
+                    print("bench: FAILED: %s: %s" % (" ".join(argv), p.stderr.decode()[:300]),
+                          file=sys.stderr)
     res = {"rounds": ROUNDS, "scipy_rounds": len(times["scipy"]),
            "scipy_command": "python3 bench/scipy_modal.py PARAMS --repeat 1",
+           "scipy_as_named_command": "python3 bench/scipy_modal.py PARAMS",
            "load_before": load0}
     for name in times:
         res[name + "_s"] = median_or_none(times[name])
