@@ -5,16 +5,17 @@
  *
  * Two paths give the same row.  The fast one (fastride.c: undamped modes
  * by the same dsygvd call as modal_modes_create, the responses without the
- * damped eigensolution) gives the frequencies bit for bit and a_w to ~3e-11
- * relative; it is taken for a linear model when no ride figure is asked
- * and the model passes what modal_comfort_check_modes checks, decided
- * without the damped modes: the stiffness conditioning (the same call) and
- * the damping of every damped mode, from the eigenvalues of the state
- * matrix alone (LAPACKE_dgeev without vectors on the mirror halves), at
- * least the grid's resolution limit (with a margin for rounding).  Any
- * other option, one whose fast evaluation fails or gives a non-finite
- * value, takes the exact path (modal_modes_create, modal_comfort_evaluate),
- * which then decides, refuses or marks it unresolved as before. */
+ * damped eigensolution) gives the frequencies bit for bit, a_w to ~3e-11
+ * and the ride columns to ~1e-12 relative; it is taken for a linear model
+ * that passes what modal_comfort_check_modes checks, decided without the
+ * damped modes: the stiffness conditioning (the same call) and the damping
+ * of every damped mode, from the eigenvalues of the state matrix alone
+ * (LAPACKE_dgeev without vectors on the mirror halves), at least the
+ * grid's resolution limit (with a margin for rounding).  Any other option,
+ * or one whose fast evaluation fails or gives a non-finite value, takes the
+ * exact path (modal_modes_create, modal_comfort_evaluate,
+ * modal_ride_evaluate), which then decides, refuses or marks it unresolved
+ * as before. */
 #include "modal/sweep.h"
 #include "sweep_impl.h"
 
@@ -395,7 +396,6 @@ static int ride_figures(const modal_model *m, const modal_modes *md, const modal
         ride_columns(&ws->rres, r);
     return st;
 }
-
 
 /* Peak |a| over the heads in the paper's step run. */
 static int step_figures(const modal_model *m, const modal_sweep_opts *o, double v,

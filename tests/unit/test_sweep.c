@@ -347,19 +347,21 @@ static void test_evaluate_ride_columns(void **state)
     modal_ride_result rr;
     assert_int_equal(modal_ride_evaluate(m, md, modal_iso8608_class_gd("C"), 2.0, m->speed, &rr,
                                          rws, &err), MODAL_OK);
+    /* the dynamic figures by the sweep's fast path (test_sweep_fast.c: another
+     * algorithm, ~1e-12 here); the statics are the same numbers */
     double tmax = 0.0, smax = 0.0, ssmax = 0.0, lmax = 0.0;
     for (int a = 0; a < 3; a++) {
-        assert_true(r.av[a] == rr.seat[a].av_total);
-        assert_true(r.seat_pct[a] == rr.seat[a].seat_pct);
-        assert_true(r.travel_rms[a] == rr.seat[a].travel_rms);
+        assert_rel(r.av[a], rr.seat[a].av_total, 1e-9);
+        assert_rel(r.seat_pct[a], rr.seat[a].seat_pct, 1e-9);
+        assert_rel(r.travel_rms[a], rr.seat[a].travel_rms, 1e-9);
         assert_true(r.sag[a] == rr.seat[a].sag && r.sag[a] > 0.0);
         tmax = fmax(tmax, r.travel_rms[a]);
         smax = fmax(smax, r.sag[a]);
     }
     assert_true(isnan(r.av[3]) && isnan(r.travel_rms[3]) && isnan(r.sag[3])); /* empty seat */
     for (int w = 0; w < 4; w++) {
-        assert_true(r.suspension_rms[w] == rr.wheel[w].suspension_rms);
-        assert_true(r.tyre_load_ratio[w] == rr.wheel[w].tyre_load_ratio);
+        assert_rel(r.suspension_rms[w], rr.wheel[w].suspension_rms, 1e-9);
+        assert_rel(r.tyre_load_ratio[w], rr.wheel[w].tyre_load_ratio, 1e-9);
         ssmax = fmax(ssmax, rr.wheel[w].suspension_sag);
         lmax = fmax(lmax, r.tyre_load_ratio[w]);
     }
