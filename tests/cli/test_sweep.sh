@@ -119,6 +119,25 @@ if [ "$(wc -l < "$T/empty.csv")" -eq 4 ] &&
     ok sweep_empty_shard_file
 else notok sweep_empty_shard_file "$(cat "$T/empty.csv")"; fi
 
+# A row is the single command's figures: the sweep computes a_w without the
+# damped eigensolution where it can (lib/fastride.c), `modal comfort` with
+# it; they agree to 1e-9 (a symmetric car, an asymmetric one, no tyre damping).
+for set in seat.stiffness=12000 seat.2.stiffness=21000 wheel.tyre_damping=0; do
+    key=${set%%=*}; val=${set#*=}
+    if "$MODAL" sweep "$P" --vary "$key=$val,$val" --format csv -o "$T/one.csv" 2>/dev/null &&
+       "$MODAL" comfort "$P" --set "$set" --format csv > "$T/c.csv" 2>/dev/null; then
+        echo "seat1,seat2,seat3,seat4,head1,head2,head3,head4" > "$T/want.csv"
+        awk -F, '$1 ~ /^(seat|head)[1-4]$/ { v[$1] = $2 }
+            END { print v["seat1"] "," v["seat2"] "," v["seat3"] "," v["seat4"] "," v["head1"] "," v["head2"] "," v["head3"] "," v["head4"] }' \
+            "$T/c.csv" >> "$T/want.csv"
+        echo "seat1,seat2,seat3,seat4,head1,head2,head3,head4" > "$T/got.csv"
+        csv_data "$T/one.csv" | awk -F, 'NR == 2 { print $5 "," $6 "," $7 "," $8 "," $9 "," $10 "," $11 "," $12 }' >> "$T/got.csv"
+        csv_compare "sweep_row_is_comfort_$key" "$T/got.csv" "$T/want.csv" 1e-9 0
+    else
+        notok "sweep_row_is_comfort_$key" "a command failed"
+    fi
+done
+
 # Threads: one worker gives the same bytes as two.
 if check_ok sweep_one_thread sweep "$P" --vary seat.stiffness=8000:30000:5 --format csv --threads 1 -o "$T/t1.csv"; then
     if cmp -s "$T/t1.csv" "$T/full.csv"; then ok sweep_threads_identical; else notok sweep_threads_identical "differ"; fi
