@@ -1,5 +1,6 @@
-/* bench_option.c - the cost of one sweep option: today's path
- * (modal_sweep_evaluate) against the prototype in lib/fastride.c, part by
+/* bench_option.c - the cost of one sweep option: the exact path
+ * (modal_sweep_evaluate with the fast path switched off, sweep_impl.h)
+ * against lib/fastride.c, which the sweep now takes where it applies, part by
  * part, the alternatives that were measured and not taken, and whole sweeps
  * on one and two threads.  `make bench-option`.
  *
@@ -13,7 +14,7 @@
  * timed function only (divide by options + 1, the warm-up):
  *   valgrind --tool=callgrind --toggle-collect=time_variant \
  *       build/bench/bench_option --options 20 --only 7
- * The numbers of the prototype are checked against today's path on the way
+ * The numbers of the prototype are checked against the exact path on the way
  * (a_w relative difference, frequencies printed as %.10g): the program exits
  * 1 if they differ by more than 1e-6.
  */
@@ -25,6 +26,7 @@
 #include <time.h>
 
 #include "fastride_impl.h"
+#include "sweep_impl.h"
 #include "bench_util.h"
 #include "modal/comfort.h"
 #include "modal/frf.h"
@@ -124,6 +126,7 @@ static double time_variant(const cfg *c, const variant *v)
     so.speed = SPEED;
     so.comfort = co;
     modal_sweep_ws *sw = modal_sweep_ws_create(&so, &err);
+    modal_sweep_ws_set_fast(sw, 0); /* the exact path, as before the fast one */
     modal_params *p = modal_params_clone(c->base);
     double *t = malloc((size_t)c->options * sizeof *t);
     if (!ws || !cw || !sw || !p || !t)
@@ -189,7 +192,7 @@ static double time_variant(const cfg *c, const variant *v)
     return med;
 }
 
-/* ---- agreement with today's path ------------------------------------------------ */
+/* ---- agreement with the exact path --------------------------------------------- */
 
 static int agreement(const cfg *c, const char *key, double lo, double hi, int road_case)
 {
@@ -199,6 +202,7 @@ static int agreement(const cfg *c, const char *key, double lo, double hi, int ro
     so.speed = SPEED;
     so.comfort.road_case = road_case;
     modal_sweep_ws *sw = modal_sweep_ws_create(&so, &err);
+    modal_sweep_ws_set_fast(sw, 0); /* the exact path, as before the fast one */
     modal_fastride_ws *ws = modal_fastride_ws_create(&so.comfort, &err);
     modal_params *p = modal_params_clone(c->base);
     if (!sw || !ws || !p)
@@ -399,7 +403,7 @@ int main(int argc, char **argv)
     if (!c.base || (c.params_path && modal_params_load_file(c.base, c.params_path, &err)))
         die("parameters", &err);
     const variant vs[] = {
-        {"today: modal_sweep_evaluate (model, dsygvd 39, dgeev 78, V^-1, FRF)", "seat.stiffness", 8000, 30000, 0, -1, 4},
+        {"exact path: modal_sweep_evaluate (model, dsygvd 39, dgeev 78, V^-1, FRF)", "seat.stiffness", 8000, 30000, 0, -1, 4},
         {"  of it: modal_modes_create_undamped (dsygvd 39 + labels)", "seat.stiffness", 8000, 30000, 0, -1, 6},
         {"  of it: modal_modes_create (+ dgeev 78, V^-1, matching)", "seat.stiffness", 8000, 30000, 0, -1, 7},
         {"  of it: modal_comfort_evaluate (modal FRF, 1025 points)", "seat.stiffness", 8000, 30000, 0, -1, 8},
