@@ -4,8 +4,10 @@
 # Runs bench/scipy_modal.py (Debian's python3-numpy/scipy) and $BENCH_MODAL
 # (bench/bench_modal.c, in-process timings) on data/params.ini, checks with
 # bench/compare.py that their numbers agree (exit 1 if not), prints each
-# part's time, the ratio and the targets, and the `modal` commands' wall
-# times as a user runs them ($MODAL, bench/time_commands.py).  Both sides link
+# part's time and the ratio, then whole processes as a user runs them
+# (bench/time_commands.py: the four commands of $MODAL beside the SciPy
+# implementation as a process, a static hello world and `modal --version`,
+# peak RSS, sweeps), the floor, and every target met or MISSED.  Both sides link
 # the same Debian OpenBLAS; OPENBLAS_CORETYPE/OPENBLAS_L2_SIZE are left as the
 # environment has them (this OpenBLAS needs them on this CPU), so both run the
 # same kernels.
