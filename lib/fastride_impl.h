@@ -1,9 +1,10 @@
-/* fastride_impl.h - private: a prototype of the per-option evaluation of a
- * sweep (issue 14): the lowest bounce, seat and head frequencies and any set
- * of spectral figures (a_w, r.m.s.) of linear outputs on an ISO 8608 road,
- * to the accuracy of modal_comfort_evaluate at a fraction of its cost.  Not
- * wired into the sweep yet; the design, the measurements and what did not
- * help are in the comment at the top of fastride.c.
+/* fastride_impl.h - private: the per-option evaluation of a sweep's fast
+ * path (sweep_eval.c): the lowest bounce, seat and head frequencies and any
+ * set of spectral figures (a_w, r.m.s.) of linear outputs on an ISO 8608
+ * road, to the accuracy of modal_comfort_evaluate at a fraction of its
+ * cost, and the damping ratios of the damped modes from eigenvalues alone.
+ * The design, the measurements and what did not help are in the comment at
+ * the top of fastride.c.
  *
  * One workspace per worker thread, allocated once (no allocation per call):
  *     ws = modal_fastride_ws_create(&comfort_opts, err);
@@ -83,6 +84,18 @@ int modal_fastride_evaluate(modal_fastride_ws *ws, const modal_model *m,
                             const modal_fastride_channel *ch, size_t nch, double gd0,
                             double waviness, double speed, modal_fastride_result *res,
                             modal_error *err);
+
+/* The smallest damping ratio -Re l / |l| over the complex eigenvalues l of
+ * the damped state matrix of the model of the last successful
+ * modal_fastride_evaluate on ws (its mirror halves when it was split: the
+ * same eigenvalues to rounding), +INFINITY if none is complex.  These are
+ * the damping ratios modal_modes_create gives its underdamped modes (the
+ * overdamped ones have ratios > 1), from eigenvalues only (LAPACKE_dgeev
+ * without vectors), so that a caller can tell, without the damped
+ * eigensolution, that modal_comfort_check_modes cannot refuse the model.
+ * No allocation.  MODAL_EINPUT if nothing was evaluated; LAPACK failure as
+ * MODAL_EINTERNAL. */
+int modal_fastride_min_damping(modal_fastride_ws *ws, double *zeta_min, modal_error *err);
 
 /* ---- rows of the named outputs (until modal/outputs.h is merged) ---- */
 
