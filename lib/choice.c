@@ -43,9 +43,13 @@ int modal_constraint_parse(const char *text, modal_constraint *c, modal_error *e
         return modal_error_set(err, MODAL_EINPUT, "constraint '%s': %s", text, form);
     int crit = modal_sweep_criterion_lookup(name);
     if (crit < 0)
+    {
+        char hint[128];
         return modal_error_set(err, MODAL_EINPUT, "constraint '%s': unknown criterion '%s' "
-                               "(did you mean '%s'?)", text, name,
-                               modal_sweep_criterion_suggest(name));
+                               "(%s)", text, name,
+                               modal_did_you_mean(hint, sizeof hint,
+                                                  modal_sweep_criterion_suggest(name)));
+    }
     double v = 0.0;
     int fault = modal_parse_double(num, &v);
     if (fault != MODAL_NUMBER_OK)

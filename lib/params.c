@@ -210,6 +210,21 @@ const char *modal_closest(const char *word, const char *const *candidates, size_
     return best;
 }
 
+int modal_near_miss(const char *word, size_t distance)
+{
+    size_t len = word ? strlen(word) : 0;
+    return distance > 0 && distance <= (len / 3 > 2 ? len / 3 : 2);
+}
+
+const char *modal_did_you_mean(char *buf, size_t cap, const char *near)
+{
+    if (near)
+        snprintf(buf, cap, "did you mean '%s'?", near);
+    else
+        snprintf(buf, cap, "no name is close");
+    return buf;
+}
+
 const char *modal_param_suggest(const char *name)
 {
     static _Thread_local char best_name[96]; /* one per thread: sweeps run in threads */
@@ -224,7 +239,7 @@ const char *modal_param_suggest(const char *name)
             snprintf(best_name, sizeof best_name, "%s", full);
         }
     }
-    return best_name;
+    return modal_near_miss(name, best) ? best_name : NULL;
 }
 
 static const char *suggest_section(const char *sec)
@@ -358,8 +373,9 @@ static void full_name(char *buf, size_t size, int id, int inst)
 
 static int unknown_name(modal_error *err, const char *where, const char *name)
 {
-    return modal_error_set(err, MODAL_EINPUT, "%sunknown parameter '%s' (did you mean '%s'?)",
-                           where, name, modal_param_suggest(name));
+    char hint[128];
+    return modal_error_set(err, MODAL_EINPUT, "%sunknown parameter '%s' (%s)", where, name,
+                           modal_did_you_mean(hint, sizeof hint, modal_param_suggest(name)));
 }
 
 /* Note a deprecated name used at `where` ("--set 'seat.x=1': "). */

@@ -23,9 +23,10 @@ int modal_sweep_axis_set(modal_sweep_axis *ax, const char *key, const double *va
     if (!key || strlen(key) >= sizeof ax->key)
         return modal_error_set(err, MODAL_EINPUT, "sweep axis: parameter name missing or longer "
                                "than %zu characters", sizeof ax->key - 1);
+    char hint[128];
     if (modal_param_lookup(key, NULL) < 0)
-        return modal_error_set(err, MODAL_EINPUT, "unknown parameter '%s' (did you mean '%s'?)",
-                               key, modal_param_suggest(key));
+        return modal_error_set(err, MODAL_EINPUT, "unknown parameter '%s' (%s)", key,
+                               modal_did_you_mean(hint, sizeof hint, modal_param_suggest(key)));
     if (!values || n == 0 || n > MODAL_SWEEP_MAXVALUES)
         return modal_error_set(err, MODAL_EINPUT, "sweep axis %s: %zu values, expected 1 to %d",
                                key, n, MODAL_SWEEP_MAXVALUES);
@@ -410,7 +411,12 @@ const char *modal_sweep_criterion_suggest(const char *name)
             near = criteria[i].name;
         }
     }
-    return near;
+    if (name && modal_near_miss(name, best))
+        return near;
+    for (int i = 0; name && strlen(name) >= 3 && i < NCRITERIA; i++) /* a name cut short */
+        if (strncmp(criteria[i].name, name, strlen(name)) == 0)
+            return criteria[i].name;
+    return NULL;
 }
 
 size_t modal_sweep_best(const modal_sweep_result *rows, size_t n, int criterion,

@@ -103,9 +103,8 @@ int cli_unknown_option(const char *arg, const char *usage, unsigned takes)
     snprintf(word, sizeof word, "%.*s", (int)strcspn(arg, "="), arg); /* --opt=value */
     size_t d = 0;
     const char *near = modal_closest(word, opt, n, &d);
-    size_t len = strlen(word);
     /* a near miss: a typo, not another word */
-    if (near && d > 0 && d <= (len / 3 > 2 ? len / 3 : 2) && strcmp(near, word) != 0)
+    if (near && modal_near_miss(word, d) && strcmp(near, word) != 0)
         return cli_usage_error("unknown option '%s' (did you mean '%s'?)", arg, near);
     char cmd[32] = "";
     if (usage && strncmp(usage, "usage: modal ", 13) == 0) /* "usage: modal [modes] ..." */

@@ -287,10 +287,12 @@ static int set_subject_to(cli_opts *o, const char *opt, const char *v, modal_err
 static int list_criterion(const char *opt, const char *v, const char *name, int *id,
                           modal_error *err)
 {
+    char hint[128];
     *id = modal_sweep_criterion_lookup(name);
     if (*id < 0)
-        return modal_error_set(err, MODAL_EINPUT, "%s '%s': unknown criterion '%s' (did you "
-                               "mean '%s'?)", opt, v, name, modal_sweep_criterion_suggest(name));
+        return modal_error_set(err, MODAL_EINPUT, "%s '%s': unknown criterion '%s' (%s)", opt, v,
+                               name, modal_did_you_mean(hint, sizeof hint,
+                                                        modal_sweep_criterion_suggest(name)));
     return MODAL_OK;
 }
 
@@ -539,12 +541,14 @@ int cli_opts_criterion(const cli_opts *o, int *crit, modal_error *err)
 {
     const char *opt = o->maximize ? "--maximize" : "--minimize";
     const char *name = o->criterion ? o->criterion : "head_aw_max";
+    char hint[128];
     *crit = modal_sweep_criterion_lookup(name);
     if (*crit < 0)
-        return modal_error_set(err, MODAL_EINPUT, "%s '%s': unknown criterion (did you mean "
-                               "'%s'? expected a result column of modal sweep such as "
-                               "head_aw_max, seat_travel_rms_max, f_head_hz)", opt, name,
-                               modal_sweep_criterion_suggest(name));
+        return modal_error_set(err, MODAL_EINPUT, "%s '%s': unknown criterion (%s); expected a "
+                               "result column of modal sweep such as head_aw_max, "
+                               "seat_travel_rms_max, f_head_hz", opt, name,
+                               modal_did_you_mean(hint, sizeof hint,
+                                                  modal_sweep_criterion_suggest(name)));
     if (strcmp(name, "head_acc_peak") == 0 && !o->with_step)
         return modal_error_set(err, MODAL_EINPUT, "%s head_acc_peak needs --with-step", opt);
     return MODAL_OK;

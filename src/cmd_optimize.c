@@ -8,9 +8,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "cli.h"
 #include "cli_json.h"
+#include "cli_guard.h"
 #include "cli_signal.h"
 #include "cli_range.h"
 #include "cmds.h"
@@ -293,6 +295,8 @@ static json_t *json_keys(const opt_cli *s, const modal_optimize_result *res)
         b |= cli_json_set_str(o, "on_bound", res->on_bound[k] ? (res->on_bound[k] < 0 ? "lower"
                                                                                     : "upper")
                                                               : NULL);
+        if (!res->on_bound[k])
+            b |= cli_json_set_str(o, "on_bound_null_reason", "inside the bounds");
         bad |= json_array_append_new(a, cli_json_done(o, b));
     }
     return cli_json_done(a, bad);
@@ -373,6 +377,23 @@ static int check_bounds(opt_cli *s, modal_error *err)
     return MODAL_OK;
 }
 
+/* --history is an output too: never an input, never the -o file (the report
+ * would replace the rows). */
+static int check_history(const char *history, const char *output)
+{
+    char label[4200];
+    snprintf(label, sizeof label, "--history '%s'", history);
+    if (cli_output_guard(history, label) != 0)
+        return 2;
+    struct stat a, b;
+    if (output && (strcmp(history, output) == 0 ||
+                   (stat(history, &a) == 0 && stat(output, &b) == 0 && a.st_dev == b.st_dev &&
+                    a.st_ino == b.st_ino)))
+        return cli_usage_error("--history '%s' and -o '%s' are the same file: give two files",
+                               history, output);
+    return 0;
+}
+
 static int setup(opt_cli *s, cli_common *c)
 {
     modal_error err;
@@ -389,6 +410,10 @@ static int setup(opt_cli *s, cli_common *c)
         st = modal_sweep_opts_check(&s->so, &err);
     if (st == MODAL_OK)
         st = check_bounds(s, &err);
+    if (st == MODAL_OK && sweep_choice_check_seats(&s->ch, c->params) != 0)
+        return 2;
+    if (st == MODAL_OK && s->history && check_history(s->history, c->opts.output) != 0)
+        return 2;
     if (st == MODAL_OK && !(s->work = modal_params_clone(c->params)))
         st = modal_error_set(&err, MODAL_ENOMEM, "out of memory");
     if (st == MODAL_OK && !(s->ws = modal_sweep_ws_create(&s->so, &err)))
@@ -427,8 +452,13 @@ static int write_result(opt_cli *s, const modal_optimize_result *res, int interr
     int rc = cli_output_open(&out, s->c->opts.output);
     if (rc != 0)
         return rc;
-    if (s->c->opts.format == CLI_CSV)
+    if (s->c->opts.format == CLI_CSV) {
         write_csv(out.f, s, res, &r);
+        for (size_t k = 0; k < s->nkeys; k++) /* the row has no room for it: say it here */
+            if (res->on_bound[k])
+                fprintf(stderr, "modal: optimize: %s = %.10g is %s: the optimum may lie "
+                                "beyond it\n", s->key[k], res->x[k], bound_text(res->on_bound[k]));
+    }
     else if (s->c->opts.format == CLI_JSON)
         rc = write_json(out.f, s, res, &r, interrupted);
     else

@@ -489,6 +489,8 @@ static double row_value(const struct row_def *d, const void *rec)
 static void write_csv(FILE *f, const modal_ride_result *r, const ride_cli *rc,
                       const cli_notes *nt)
 {
+    /* long format: each row carries its unit; the line is there as in every CSV */
+    fputs("# units: value=the unit column of its row\n", f);
     cli_notes_csv(f, nt);
     fputs("quantity,location,value,unit\n", f);
     for (int pass = 0; pass < 2; pass++) /* the seats, then the wheels */
@@ -609,8 +611,8 @@ static int write_json(FILE *f, const cli_opts *o, const modal_ride_result *r,
     json_t *factors = json_object();
     json_object_set_new(root, "modal_version", json_string(MODAL_VERSION));
     json_object_set_new(root, "command", json_string("ride"));
-    json_object_set_new(root, "source", json_string(src));
     json_object_set_new(root, "units", units_object());
+    json_object_set_new(root, "source", json_string(src));
     json_object_set_new(root, "road", road_json(o));
     json_object_set_new(root, "speed", json_real(r->speed));
     json_object_set_new(root, "band", pair(o->fmin, o->fmax));

@@ -71,7 +71,8 @@ static int abs_gt(double a, double b)
 /* Value of DOF i in mode k with the sign convention applied. */
 static double shape(const modal_modes *md, size_t i, size_t k, const double *sign)
 {
-    return sign[k] * md->phi[i + md->n * k];
+    double v = sign[k] * md->phi[i + md->n * k];
+    return v == 0.0 ? 0.0 : v; /* an entry zeroed at the noise floor: 0, not -0 */
 }
 
 /* The noise floor (modal/noise.h): an entry of a shape below 1e-8 of the

@@ -522,11 +522,15 @@ static void footer(writer *w, int stopped)
 }
 
 /* The best line of a CSV run goes to stderr, once the rows are safe. */
-static void best_stderr(const writer *w)
+static void best_stderr(const writer *w, int stopped)
 {
     sweep_best b;
+    if (stopped && w->rows == 0) /* stopped before any row: nothing to name */
+        return;
     best_of(w, &b);
-    sweep_choice_report(stderr, "modal: ", &w->ch, &b, &w->tally);
+    /* interrupted: the best of the options written, as the text footer says */
+    sweep_choice_report(stderr, stopped ? "modal: (interrupted) " : "modal: ", &w->ch, &b,
+                        &w->tally);
 }
 
 /* ---- the command --------------------------------------------------------------- */
@@ -546,12 +550,15 @@ static int check_setup(sweep_cli *s, const cli_common *c, writer *w, size_t *fir
         st = modal_sweep_opts_check(&s->o, &err);
     if (st != MODAL_OK)
         return cli_fail(&err, st);
+    int rc = sweep_choice_check_seats(&w->ch, c->params);
+    if (rc != 0)
+        return rc;
     size_t total = modal_sweep_noptions(s->axes, s->naxes);
     *first = 0;
     *count = total;
     if (cli_opts_given(&c->opts, CLI_OPT_SHARD)) {
         s->shard = c->opts.text[CLI_OPT_SHARD];
-        int rc = sweep_shard_init(&w->shard, c->opts.shard_index, c->opts.shard_count,
+        rc = sweep_shard_init(&w->shard, c->opts.shard_index, c->opts.shard_count,
                                   c->params, s->axes, s->naxes, &s->o, &w->ch);
         if (rc != 0)
             return rc;
@@ -625,7 +632,7 @@ static int run_sweep(cli_common *c, sweep_cli *s, writer *w, size_t first, size_
     }
     rc = cli_output_commit(&out);
     if (rc == 0 && w->format == CLI_CSV) /* only once the rows are safe */
-        best_stderr(w);
+        best_stderr(w, st == MODAL_EINTERRUPTED);
     if (rc == 0 && w->unresolved)
         fprintf(stderr, "modal: warning: %zu option%s (the first: option %zu): a_w cannot be "
                         "computed (a mode inside the band that the grid cannot resolve: "

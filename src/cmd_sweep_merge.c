@@ -161,7 +161,7 @@ static int parse_args(merge *m, int argc, char **argv)
                                                "--format", "--help"};
             size_t d = 0;
             const char *near = modal_closest(a, opts, sizeof opts / sizeof opts[0], &d);
-            if (d > 0 && d <= 2)
+            if (near && modal_near_miss(a, d))
                 return cli_usage_error("--merge: unknown option '%s' (did you mean '%s'?)", a,
                                        near);
             return cli_usage_error("--merge: unknown option '%s' (a merge takes shard files, "

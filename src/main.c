@@ -81,6 +81,21 @@ static void print_help(FILE *f)
             "exit status: 0 success, 1 internal failure, 2 bad input\n");
 }
 
+/* "unknown command 'swep' (did you mean 'sweep'?)": a near miss is a typo
+ * (edit distance up to a third of the word, at least 2), else no guess. */
+static int unknown_command(const char *prefix, const char *name)
+{
+    const char *names[NCOMMANDS];
+    for (size_t i = 0; i < NCOMMANDS; i++)
+        names[i] = commands[i].name;
+    size_t d = 0;
+    const char *near = modal_closest(name, names, NCOMMANDS, &d);
+    if (near && modal_near_miss(name, d))
+        return cli_usage_error("%sunknown command '%s' (did you mean '%s'? see modal --help)",
+                               prefix, name, near);
+    return cli_usage_error("%sunknown command '%s' (see modal --help)", prefix, name);
+}
+
 static int dispatch(int argc, char **argv)
 {
     if (argc < 2) {
@@ -103,7 +118,7 @@ static int dispatch(int argc, char **argv)
         }
         const command *c = find_command(argv[2]);
         if (!c)
-            return cli_usage_error("help: unknown command '%s' (see modal --help)", argv[2]);
+            return unknown_command("help: ", argv[2]);
         fputs(c->usage, stdout);
         return 0;
     }
@@ -114,7 +129,7 @@ static int dispatch(int argc, char **argv)
         return cli_usage_error("unknown option '%s' before the command (see modal --help)", first);
     if (strchr(first, '.') || strchr(first, '/'))
         return cmd_modes(argc, argv); /* modal params.ini: argv[0] acts as the name */
-    return cli_usage_error("unknown command '%s' (see modal --help)", first);
+    return unknown_command("", first);
 }
 
 int modal_main(int argc, char **argv)

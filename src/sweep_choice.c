@@ -2,6 +2,7 @@
  * in sweep_choice.h). */
 #include "sweep_choice.h"
 
+#include "cli_error.h"
 #include "cli_number.h"
 #include "sweep_json.h"
 
@@ -276,6 +277,43 @@ static void no_feasible(FILE *f, const char *prefix, const sweep_choice *ch,
                 t->closest_value);
     }
     fputc('\n', f);
+}
+
+/* The seat (1..4) a criterion belongs to: "seat3_av", "head2_aw"; 0 if none. */
+static int criterion_seat(int id)
+{
+    const char *n = modal_sweep_criterion_name(id);
+    if (!n || (strncmp(n, "seat", 4) != 0 && strncmp(n, "head", 4) != 0))
+        return 0;
+    return n[4] >= '1' && n[4] <= '4' && n[5] == '_' ? n[4] - '0' : 0;
+}
+
+static int empty_seat(const modal_params *p, int seat)
+{
+    char key[32];
+    double v = 1.0;
+    snprintf(key, sizeof key, "seat.%d.occupied", seat);
+    return modal_params_get(p, key, &v, NULL) == MODAL_OK && v == 0.0;
+}
+
+static int refuse_empty(const char *opt, int id, int seat)
+{
+    return cli_usage_error("%s %s: seat %d is empty (seat.%d.occupied = false): no option "
+                           "has a value of it", opt, modal_sweep_criterion_name(id), seat, seat);
+}
+
+int sweep_choice_check_seats(const sweep_choice *ch, const modal_params *p)
+{
+    int seat = criterion_seat(ch->crit);
+    if (seat && empty_seat(p, seat))
+        return refuse_empty(ch->maximize ? "--maximize" : "--minimize", ch->crit, seat);
+    for (size_t k = 0; k < ch->ncons; k++)
+        if ((seat = criterion_seat(ch->cons[k].crit)) != 0 && empty_seat(p, seat))
+            return refuse_empty("--subject-to", ch->cons[k].crit, seat);
+    for (size_t k = 0; k < ch->npareto; k++)
+        if ((seat = criterion_seat(ch->pareto[k])) != 0 && empty_seat(p, seat))
+            return refuse_empty("--pareto", ch->pareto[k], seat);
+    return 0;
 }
 
 void sweep_choice_report(FILE *f, const char *prefix, const sweep_choice *ch,

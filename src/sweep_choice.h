@@ -19,6 +19,7 @@
 
 #include "cli_options.h"
 #include "modal/choice.h"
+#include "modal/params.h"
 #include "modal/sweep.h"
 
 #define SWEEP_MAXCOLS 64
@@ -42,6 +43,12 @@ typedef struct sweep_choice {
  * Pareto axis or --columns.  A named criterion must be a column of this
  * run (head_acc_peak needs the step run).  MODAL_OK or MODAL_EINPUT. */
 int sweep_choice_init(sweep_choice *ch, const cli_opts *o, modal_error *err);
+
+/* A named criterion (--minimize/--maximize, --subject-to, --pareto) of an
+ * empty seat (seatN_..., headN_... with seat.N.occupied false in p) has no
+ * value in any option: bad input.  0, or 2 with a message naming the option,
+ * the criterion and the seat. */
+int sweep_choice_check_seats(const sweep_choice *ch, const modal_params *p);
 
 /* The CSV of sweep rows, one way for the sweep and the optimizer's rows:
  * the units line, then the header: the keys, the columns, feasible (with

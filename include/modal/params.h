@@ -95,9 +95,18 @@ int modal_param_lookup(const char *name, int *instance);
  * "seat.2.longitudinal_offset") to buf and return 1; else return 0. */
 int modal_param_renamed(const char *name, char *buf, size_t size);
 
-/* The valid name closest to `name` (edit distance), for "did you mean".
- * The result lives in thread-local storage until the next call. */
+/* The valid name closest to `name` (edit distance), for "did you mean";
+ * NULL if none is a near miss (modal_near_miss).  The result lives in
+ * thread-local storage until the next call. */
 const char *modal_param_suggest(const char *name);
+
+/* 1 if a candidate at edit distance `distance` from `word` is a typo of it
+ * (0 < distance <= max(2, a third of its length)), not another word: the
+ * one rule of every "did you mean". */
+int modal_near_miss(const char *word, size_t distance);
+
+/* "did you mean 'NEAR'?" into buf, or "no name is close" for NULL; buf. */
+const char *modal_did_you_mean(char *buf, size_t cap, const char *near);
 
 /* The candidate closest to `word` by edit distance (Levenshtein: insertions,
  * deletions, substitutions; the first of equal distances), for "did you

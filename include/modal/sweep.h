@@ -189,7 +189,9 @@ unsigned modal_sweep_criterion_figures(int id);
  * o->ride_figures holds its figures; else 0. */
 int modal_sweep_criterion_available(const modal_sweep_opts *o, int id);
 
-/* The name closest to `name` among the criteria (for "did you mean"). */
+/* The name closest to `name` among the criteria (for "did you mean"): a
+ * near miss (modal_near_miss), else the first that `name` begins (3
+ * characters or more); NULL if neither. */
 const char *modal_sweep_criterion_suggest(const char *name);
 
 /* Index in rows[0..n) of the smallest (maximize = 0) or largest value of a

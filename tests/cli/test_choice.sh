@@ -208,3 +208,16 @@ else
   notok choice_sigint_pareto_marked "status $RC; $(head -c 200 "$T/int.err")"
 fi
 ls "$T"/int.csv.tmp.* >/dev/null 2>&1 && notok choice_sigint_no_tmp "temporary file left" || ok choice_sigint_no_tmp
+
+# a criterion of an empty seat has no value in any option: bad input, named
+check_fails choice_empty_seat_minimize 2 "--minimize head3_aw: seat 3 is empty" sweep "$P" --set seat.3.occupied=false --vary seat.stiffness=8000:30000:3 --minimize head3_aw -o "$T/es.csv"
+check_no_file choice_empty_seat_no_file "$T/es.csv"
+check_fails choice_empty_seat_constraint 2 "--subject-to seat3_travel_rms: seat 3 is empty" sweep "$P" --set seat.3.occupied=false --vary seat.stiffness=8000:30000:3 --subject-to 'seat3_travel_rms<=0.01'
+check_fails choice_empty_seat_pareto 2 "--pareto head3_aw: seat 3 is empty" sweep "$P" --set seat.3.occupied=false --vary seat.stiffness=8000:30000:3 --pareto head3_aw,seat1_av
+check_fails optimize_empty_seat 2 "--minimize head3_aw: seat 3 is empty" optimize "$P" --set seat.3.occupied=false --vary seat.stiffness=8000:30000 --minimize head3_aw
+check_ok choice_occupied_seat_criterion sweep "$P" --set seat.3.occupied=false --vary seat.stiffness=8000:30000:3 --minimize head2_aw --format csv
+
+# "did you mean" only for a near miss (or a name cut short), never an unrelated name
+check_fails choice_no_unrelated_hint 2 "--minimize 'bogus': unknown criterion \(no name is close\)" sweep "$P" --vary seat.stiffness=8000:30000:3 --minimize bogus
+check_fails choice_prefix_hint 2 "unknown criterion 'seat_travel' \(did you mean 'seat_travel_rms" sweep "$P" --vary seat.stiffness=8000:30000:3 --subject-to 'seat_travel<=0.01'
+check_fails set_no_unrelated_hint 2 "unknown parameter 'bogus.key' \(no name is close\)" modes "$P" --set bogus.key=1

@@ -10,6 +10,9 @@ check_ok help_modes help modes && { grep -q 'usage: modal' "$T/out" && ok help_m
 check_ok modes_dash_help modes --help
 check_fails help_unknown 2 "unknown command 'nosuch'" help nosuch
 check_fails unknown_command 2 "unknown command 'frobnicate'" frobnicate
+check_fails unknown_command_typo 2 "unknown command 'optimise' \(did you mean 'optimize'" optimise
+check_fails help_unknown_command_typo 2 "help: unknown command 'sweeep' \(did you mean 'sweep'" help sweeep
+check_fails unknown_command_no_guess 2 "unknown command 'frobnicate' \(see modal --help\)" frobnicate
 check_fails no_args 2 "usage"
 
 # modes: text has the summary and all 39 modes

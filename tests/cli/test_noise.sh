@@ -99,3 +99,12 @@ assert d["modes"][1]["shape"][i] > 0 and d["modes"][1]["shape"][j] == 0
 assert "roll in mode 1" in d["notes"][0]
 ' "$T/out" && ok noise_shapes_entries || notok noise_shapes_entries "$(head -c 300 "$T/out")"
 fi
+
+# an entry written as 0 at the noise floor is 0, never -0 (shapes: the sign
+# convention multiplies it by -1), in CSV, text and JSON
+check_ok noise_shapes_no_negative_zero shapes "$DATA/params.ini" --format csv
+csv_data "$T/out" | grep -Eq '(^|,)-0(,|$)' && notok noise_shapes_no_negative_zero_csv "$(csv_data "$T/out" | grep -E '(^|,)-0(,|$)' | head -2)" || ok noise_shapes_no_negative_zero_csv
+check_ok noise_shapes_text shapes "$DATA/params.ini" --modes 15
+grep -Eq '(^| )-0( |$)' "$T/out" && notok noise_shapes_no_negative_zero_text "$(grep -E '(^| )-0( |$)' "$T/out" | head -2)" || ok noise_shapes_no_negative_zero_text
+check_ok noise_shapes_json shapes "$DATA/params.ini" --modes 15 --format json
+grep -Eq -- '-0(\.0)?[,\s]*$' "$T/out" && notok noise_shapes_no_negative_zero_json "$(grep -E -- '-0(\.0)?[, ]*$' "$T/out" | head -2)" || ok noise_shapes_no_negative_zero_json

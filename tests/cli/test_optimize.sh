@@ -142,3 +142,14 @@ for sig in INT TERM HUP; do
   fi
   ls "$T"/sig.*.tmp.* >/dev/null 2>&1 && notok "optimize_sig${sig}_no_tmp" "temporary file left" || ok "optimize_sig${sig}_no_tmp"
 done
+
+# --history is an output: never an input, never the -o file
+cp "$P" "$T/in.ini"
+check_fails optimize_history_onto_input 2 "--history '$T/in.ini' is the parameter file" optimize "$T/in.ini" --vary seat.stiffness=8000:30000 --history "$T/in.ini"
+cmp -s "$T/in.ini" "$P" && ok optimize_history_input_kept || notok optimize_history_input_kept "the parameter file changed"
+check_fails optimize_history_is_output 2 "--history '$T/hh.csv' and -o '$T/hh.csv' are the same file" optimize "$P" --vary seat.stiffness=8000:30000 --max-evals 12 --history "$T/hh.csv" -o "$T/hh.csv"
+check_no_file optimize_history_is_output_no_file "$T/hh.csv"
+# an optimum on a bound is flagged in CSV too (on stderr: the row has no room)
+check_ok optimize_csv_bound optimize "$P" --vary seat.stiffness=8000:40000 --vary seat.damping=100:1500 --subject-to 'seat_travel_rms_max<=0.010' --format csv
+grep -q 'seat.stiffness = 8000 is at the lower bound: the optimum may lie beyond it' "$T/err" \
+  && ok optimize_csv_bound_flag || notok optimize_csv_bound_flag "$(cat "$T/err")"

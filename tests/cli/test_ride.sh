@@ -111,7 +111,8 @@ check_ok ride_filter ride "$P" --format csv --quantities seat_pct,tyre_load_rati
 near "$(rget "$T/out" seat_pct seat1)" "$(rget "$T/ride.csv" seat_pct seat1)" 1e-5 \
   && ok ride_filter_same_value || notok ride_filter_same_value "$(rget "$T/out" seat_pct seat1)"
 check_ok ride_filter_file ride "$P" --format csv --quantities aw_z --locations head4 -o "$T/f.csv"
-[ "$(cat "$T/f.csv")" = "quantity,location,value,unit
+[ "$(cat "$T/f.csv")" = "# units: value=the unit column of its row
+quantity,location,value,unit
 aw_z,head4,$(rget "$T/ride.csv" aw_z head4),m/s^2" ] && ok ride_filter_file_content || notok ride_filter_file_content "$(cat "$T/f.csv")"
 
 # the text report shows the locations asked for, no others

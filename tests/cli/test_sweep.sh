@@ -185,11 +185,14 @@ else
 fi
 ls "$T"/int.csv.tmp.* >/dev/null 2>&1 && notok sweep_sigint_no_tmp "temporary file left" || ok sweep_sigint_no_tmp
 
-# Ctrl-C while the options are still being checked (seconds for 200000): a
-# valid file without rows, said so, exit status 130.  A background job starts
-# with SIGINT ignored until the sweep sets its handler, so the interrupt is
-# repeated until the sweep stops.
-"$MODAL" sweep "$P" --vary seat.stiffness=8000:30000:200000 --format csv -o "$T/chk.csv" 2>"$T/chk.err" &
+# Ctrl-C while the options are still being checked: a valid file without
+# rows, said so, exit status 130.  A background job starts with SIGINT
+# ignored until the sweep sets its handler, so the interrupt is repeated
+# (every 0.2 s) until the sweep stops.  The check must outlast that: a
+# geometry key builds every option's model in the check (~30 us each: ~6 s
+# for 200000); a stiffness is checked at the corners only (200000 options
+# in ~0.1 s, which let the repeated interrupt land in the rows).
+"$MODAL" sweep "$P" --vary seat.longitudinal_offset=0.5:1.5:200000 --format csv -o "$T/chk.csv" 2>"$T/chk.err" &
 pid=$!
 for _ in $(seq 1 100); do
     kill -INT "$pid" 2>/dev/null || break
@@ -200,7 +203,7 @@ kill -KILL "$pid" 2>/dev/null
 wait "$pid"
 rc=$?
 if [ "$rc" -eq 130 ] && grep -q "sweep interrupted while checking the options: 0 of 200000" "$T/chk.err" &&
-   [ "$(csv_rows "$T/chk.csv")" -eq 0 ] && csv_head "$T/chk.csv" | grep -q '^seat.stiffness,f_bounce_hz'; then
+   [ "$(csv_rows "$T/chk.csv")" -eq 0 ] && csv_head "$T/chk.csv" | grep -q '^seat.longitudinal_offset,f_bounce_hz'; then
     ok sweep_sigint_during_check
 else
     notok sweep_sigint_during_check "status $rc; $(head -c 200 "$T/chk.err")"

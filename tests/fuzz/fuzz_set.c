@@ -1,7 +1,7 @@
 /* fuzz_set.c - the --set assignment syntax and parameter names, one per
  * input line: modal_params_assign, modal_param_lookup, modal_param_suggest.
  * An accepted assignment can be read back under its name; every refusal
- * says why; a suggestion is always a valid name. */
+ * says why; a suggestion, where there is one (a near miss), is a valid name. */
 #include "fuzz_util.h"
 #include "modal/params.h"
 
@@ -16,8 +16,8 @@ static void check_name(const char *name)
                    "'%s': an instance of a global parameter", name);
     }
     const char *s = modal_param_suggest(name);
-    FUZZ_CHECK(s && modal_param_lookup(s, NULL) >= 0, "'%s': suggestion '%s' is no name", name,
-               s ? s : "(null)");
+    FUZZ_CHECK(!s || modal_param_lookup(s, NULL) >= 0, "'%s': suggestion '%s' is no name", name,
+               s);
 }
 
 static void check_assign(modal_params *p, const char *line)
