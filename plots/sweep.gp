@@ -24,6 +24,7 @@
 #   have_boundary  1: draw the boundary margin = 0 (constraints were given)
 #   best_x, best_v, best_name   the best option: x, value and criterion
 #            (e.g. "head_aw_max"), marked if given; best_y with two keys
+#   best_edge                   " (on the edge of ...)" when the best is on a swept bound
 #   critcol, critgoal   the criterion and "lowest"/"highest"
 #   shade    one key: "a b a b ..." x ranges of the infeasible options
 #   conscols, consbounds   the constrained columns and their bounds
@@ -54,13 +55,13 @@ is_head(c) = (c[1:4] eq "head")
 fname(c) = (c eq "f_bounce_hz") ? "body bounce" : ((c eq "f_seat_hz") ? "seat" : ((c eq "f_head_hz") ? "head" : c))
 edges = "0.315 0.5 0.63 0.8 1.0 1.25 1.6 2.0 2.5"
 feas_word = (words(shade) > 0 || words(conscols) > 0 || (exists("have_boundary") && have_boundary)) ? " feasible" : ""
-best_text = exists("best_v") ? sprintf("best%s (%s %s): %.4g at %s = %.6g", feas_word, critgoal, best_name, best_v, xcol, best_x) . (exists("best_y") ? sprintf(", %s = %.6g", ycol, best_y) : "") : ""
+best_text = exists("best_v") ? sprintf("best%s (%s %s): %.4g at %s = %.6g", feas_word, critgoal, best_name, best_v, xcol, best_x) . (exists("best_y") ? sprintf(", %s = %.6g", ycol, best_y) : "") . (exists("best_edge") ? best_edge : "") : ""
 
 set multiplot layout (panel_c ? 3 : 2), 1 title titletext noenhanced font ",12"
 set xlabel axis_name(xcol, xunit) noenhanced
 if (xlog) { set logscale x }
 set key outside right top samplen 4
-set rmargin 24
+set rmargin 34
 set lmargin 12
 set autoscale noextend
 set offsets graph 0.02, graph 0.02, graph 0.05, graph 0.05

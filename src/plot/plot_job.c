@@ -8,6 +8,8 @@
 #include <unistd.h>
 
 #include "cli_guard.h"
+#include "cli_range.h"
+#include "modal/road.h"
 #include "cmd_plot.h"
 
 /* --run-road, --vary, --data, --tmax: what plot and report pass on to the
@@ -96,10 +98,37 @@ int plot_job_parse(cli_plot_job *job, int argc, char **argv, const char *usage,
     return 0;
 }
 
+/* --vary and --run-road are checked here, before DIR holds anything: the
+ * commands a job runs would refuse them too, but only after the pictures
+ * before them were written. */
+static int check_inputs(const cli_plot_job *job)
+{
+    modal_error err;
+    modal_error_clear(&err);
+    for (int k = 0; k < job->nvary; k++) {
+        modal_sweep_axis ax;
+        int st = cli_axis_parse(job->vary[k], &ax, &err);
+        modal_sweep_axis_clear(&ax);
+        if (st != MODAL_OK) /* the message names --vary */
+            return cli_fail(&err, st);
+    }
+    if (job->run_road) {
+        double v = job->common.opts.speed > 0.0 ? job->common.opts.speed : 20.0;
+        modal_road *r = modal_road_parse(job->run_road, v, 1000.0, &err);
+        if (!r) {
+            cli_error_prefix(&err, "--run-road: ");
+            return cli_fail(&err, err.status ? err.status : MODAL_EINPUT);
+        }
+        modal_road_destroy(r);
+    }
+    return 0;
+}
+
 int plot_job_setup(cli_plot_job *job)
 {
     int rc;
-    if ((rc = cli_plot_have_gnuplot()) != 0 ||
+    if ((rc = check_inputs(job)) != 0 ||
+        (rc = cli_plot_have_gnuplot()) != 0 ||
         (rc = cli_plot_self(job->exe, sizeof job->exe)) != 0 ||
         (rc = cli_plot_scripts(job->exe, job->scripts, sizeof job->scripts)) != 0)
         return rc;

@@ -246,6 +246,19 @@ static void set_best(cli_gpvars *v, const cli_csv *t, const marks *m)
         cli_gpvars_num(v, "best_y", cli_csv_num(t, m->best, 1));
     cli_gpvars_num(v, "best_v", cli_csv_num(t, m->best, m->crit));
     cli_gpvars_str(v, "best_name", m->crit_name);
+    /* on the edge of a swept key, as the sweep's own outputs flag it */
+    int edge = 0;
+    for (int k = 0; k < m->nkeys && k < 2; k++) {
+        double x = cli_csv_num(t, m->best, k), lo = x, hi = x;
+        for (size_t r = 0; r < t->nrow; r++) {
+            double y = cli_csv_num(t, r, k);
+            lo = y < lo ? y : lo;
+            hi = y > hi ? y : hi;
+        }
+        edge |= lo < hi && (x == lo || x == hi);
+    }
+    if (edge)
+        cli_gpvars_str(v, "best_edge", " (edge of the range: the optimum may lie beyond)");
 }
 
 /* The constrained columns and their bounds for the middle panel. */

@@ -453,7 +453,8 @@ static void details_notes(doc *d, const report_ctx *r)
                    "driven by one profile under both tracks; the pitch a step run settles "
                    "to) which floating point gives as rounding noise; a time or a ratio of "
                    "such a value is shown as \u2014 (it has none).  The same rule writes them as 0 "
-                   "in the tool's own outputs.");
+                   "in the tool's own tables and summaries; the time series of a run (step.csv) "
+                   "keep the samples as computed.");
     for (size_t k = 0; k < r->notes.n; k++)
         doc_para_class(d, "note", r->notes.text[k]);
     if (!r->notes.n)

@@ -300,3 +300,9 @@ print("| seat2 | %.4g | %.4g | %.4g | %.4g | %.4g | %.4g | m/s^2 |" % tuple(c[k]
   echo "$sec" | grep -qx '| roll | 0 | 0 | 0 | — | — | — | rad/s^2 |' &&
     ok report_run_road_noise || notok report_run_road_noise "$(echo "$sec" | grep '^| roll')"
 fi
+
+# --vary and --run-road are checked before anything is written
+check_fails report_bad_vary_first 2 "--vary 'seat.stiffnes=1:2:3': unknown parameter 'seat.stiffnes'" report "$DATA/params.ini" -o "$T/early1" --vary seat.stiffnes=1:2:3
+[ -e "$T/early1" ] && notok report_bad_vary_nothing_written "$(ls "$T/early1" | head -3)" || ok report_bad_vary_nothing_written
+check_fails report_bad_run_road_first 2 "--run-road: road spec 'bogus': unknown road" report "$DATA/params.ini" -o "$T/early2" --run-road bogus
+[ -e "$T/early2" ] && notok report_bad_run_road_nothing_written "$(ls "$T/early2" | head -3)" || ok report_bad_run_road_nothing_written
