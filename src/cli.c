@@ -524,18 +524,20 @@ void cli_progress_format(char *buf, size_t size, const char *what, size_t done, 
         return;
     }
     double rate = (double)done / elapsed;
+    char r[32]; /* 3 digits, but never in e-notation: "248/s", "3430/s" */
+    snprintf(r, sizeof r, rate < 1000.0 ? "%.3g" : "%.0f", rate);
     if (done >= total) {
-        snprintf(buf + n, size - (size_t)n, "  %.3g/s  done in %.1f s", rate, elapsed);
+        snprintf(buf + n, size - (size_t)n, "  %s/s  done in %.1f s", r, elapsed);
         return;
     }
     double left = (double)(total - done) / rate;
     if (left < 60.0)
-        snprintf(buf + n, size - (size_t)n, "  %.3g/s  %.0f s left", rate, ceil(left));
+        snprintf(buf + n, size - (size_t)n, "  %s/s  %.0f s left", r, ceil(left));
     else if (left < 3600.0)
-        snprintf(buf + n, size - (size_t)n, "  %.3g/s  %d min %02d s left", rate,
+        snprintf(buf + n, size - (size_t)n, "  %s/s  %d min %02d s left", r,
                  (int)(left / 60.0), (int)fmod(left, 60.0));
     else
-        snprintf(buf + n, size - (size_t)n, "  %.3g/s  %.1f h left", rate, left / 3600.0);
+        snprintf(buf + n, size - (size_t)n, "  %s/s  %.1f h left", r, left / 3600.0);
 }
 
 static double now_s(void)

@@ -65,6 +65,13 @@ static int add_file(compare_cli *s, const char *path)
     return 0;
 }
 
+/* A design as the outputs name it: its path, "<stdin>" for "-" (as every
+ * other command names standard input). */
+static const char *design_name(const compare_cli *s, size_t d)
+{
+    return cli_is_stdin(s->files[d]) ? "<stdin>" : s->files[d];
+}
+
 /* --plot DIR at argv[*i]: 1 consumed, 0 not it, -2 error; the rest is
  * shared (cli_options.h). */
 static int compare_option(compare_cli *s, int argc, char **argv, int *i)
@@ -159,11 +166,11 @@ static int evaluate(compare_cli *s)
                             "that the grid cannot resolve: undamped, or too lightly damped for "
                             "--points %zu; or stiffnesses too far apart for double precision): "
                             "its a_w are left empty; `modal comfort %s` (with the same --set) "
-                            "says why\n", s->files[d], s->o.comfort.points, s->files[d]);
+                            "says why\n", design_name(s, d), s->o.comfort.points, design_name(s, d));
         if (st != MODAL_OK) {
             char msg[MODAL_ERROR_MSG_MAX];
             snprintf(msg, sizeof msg, "%s", err.msg);
-            modal_error_set(&err, st, "%s: %s", s->files[d], msg);
+            modal_error_set(&err, st, "%s: %s", design_name(s, d), msg);
         }
         cli_progress("compare", d + 1, s->nfiles);
     }
@@ -188,7 +195,7 @@ static size_t lowest(const compare_cli *s, int col)
 
 static int col_width(const compare_cli *s, size_t d)
 {
-    size_t n = strlen(s->files[d]);
+    size_t n = strlen(design_name(s, d));
     return n > 12 ? (int)n : 12;
 }
 
@@ -207,7 +214,7 @@ static void write_text(FILE *f, const compare_cli *s, size_t best)
                "* lowest of the row\n\n%-16s", wd ? wd->name : "unweighted",
             s->o.comfort.fmin, s->o.comfort.fmax, "");
     for (size_t d = 0; d < s->nfiles; d++)
-        fprintf(f, "  %*s", col_width(s, d) + 1, s->files[d]);
+        fprintf(f, "  %*s", col_width(s, d) + 1, design_name(s, d));
     fputc('\n', f);
     for (int c = 0; c < s->ncols; c++) {
         size_t lo = lower_is_better(c) ? lowest(s, c) : s->nfiles;
@@ -224,7 +231,7 @@ static void write_text(FILE *f, const compare_cli *s, size_t best)
     const char *cname = modal_sweep_criterion_name(s->crit);
     if (best < s->nfiles)
         fprintf(f, "\nbest (%s %s): %s (%s = %.6g)\n", s->c.opts.maximize ? "highest" : "lowest", cname,
-                s->files[best], cname, modal_sweep_criterion_value(&s->res[best], s->crit));
+                design_name(s, best), cname, modal_sweep_criterion_value(&s->res[best], s->crit));
     else
         fprintf(f, "\nbest: no design has a value of %s\n", cname);
 }
@@ -252,7 +259,7 @@ static void write_csv(FILE *f, const compare_cli *s, size_t best)
         fprintf(f, ",%s", modal_sweep_criterion_name(c));
     fputs(",best\n", f);
     for (size_t d = 0; d < s->nfiles; d++) {
-        csv_field(f, s->files[d]);
+        csv_field(f, design_name(s, d));
         for (int c = 0; c < s->ncols; c++) {
             double v = modal_sweep_criterion_value(&s->res[d], c);
             fputc(',', f);
@@ -276,14 +283,14 @@ static int write_json(FILE *f, const compare_cli *s, size_t best)
                             "each design's vehicle.speed");
     for (size_t d = 0; !bad && d < s->nfiles; d++) {
         json_t *j = json_object();
-        bad |= cli_json_set_str(j, "design", s->files[d]);
+        bad |= cli_json_set_str(j, "design", design_name(s, d));
         bad |= sweep_json_criteria(j, &s->res[d], NULL, (size_t)s->ncols);
         bad |= json_array_append_new(list, j);
     }
     bad |= cli_json_set_new(doc, "designs", list);
     bad |= cli_json_set_str(doc, "criterion", modal_sweep_criterion_name(s->crit));
     bad |= cli_json_set_str(doc, "goal", s->c.opts.maximize ? "maximize" : "minimize");
-    bad |= cli_json_set_str(doc, "best", best < s->nfiles ? s->files[best] : NULL);
+    bad |= cli_json_set_str(doc, "best", best < s->nfiles ? design_name(s, best) : NULL);
     return cli_json_emit(f, doc, bad);
 }
 

@@ -44,3 +44,8 @@ if check_ok compare_json compare "$P" "$T/soft.ini" "$P" --format json --minimiz
        fi; then
         ok compare_json_valid; else notok compare_json_valid "$(head -c 300 "$T/out")"; fi
 fi
+
+# standard input is named "<stdin>", as every other command names it
+"$MODAL" compare - "$P" --format csv < "$P" > "$T/stdin.csv" 2>"$T/stdin.err"
+csv_data "$T/stdin.csv" | cut -d, -f1 | grep -qx '<stdin>' && ! csv_data "$T/stdin.csv" | cut -d, -f1 | grep -qx -- '-' \
+  && ok compare_stdin_named || notok compare_stdin_named "$(csv_data "$T/stdin.csv" | cut -d, -f1 | tr '\n' ' ')"

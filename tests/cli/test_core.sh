@@ -214,7 +214,7 @@ printf '[seat]\nmass = 90\nstifness = 1\n' | "$MODAL" modes - >"$T/out" 2>"$T/er
 "$MODAL" modes - --format json <"$P" | python3 -c 'import json,sys; assert json.load(sys.stdin)["source"]=="<stdin>"' \
   && ok stdin_params_source || notok stdin_params_source "source is not <stdin>"
 "$MODAL" defaults --set seat.stiffness=9000 | "$MODAL" compare - "$P" --format csv >"$T/out" 2>"$T/err"
-[ "$(grep -c '^[-/]' "$T/out")" -eq 2 ] && grep -q '^-,' "$T/out" && ok stdin_params_compare || notok stdin_params_compare "$(cat "$T/out" "$T/err")"
+[ "$(grep -c '^<stdin>,\|^/' "$T/out")" -eq 2 ] && grep -q '^<stdin>,' "$T/out" && ok stdin_params_compare || notok stdin_params_compare "$(cat "$T/out" "$T/err")"
 
 # unknown options: "did you mean" the command's nearest option (its own and the shared ones)
 check_fails did_you_mean_shared 2 "unknown option '--fmn' \(did you mean '--fmin'\?\)" frf "$P" --fmn 1

@@ -50,6 +50,8 @@ static void test_progress_line(void **state)
     assert_string_equal(buf, "sweep [                              ]   0% 10/10000  5/s  33 min 18 s left");
     cli_progress_format(buf, sizeof buf, "sweep", 1, 100000, 1.0);
     assert_non_null(strstr(buf, "27.8 h left"));
+    cli_progress_format(buf, sizeof buf, "sweep", 3430, 10000, 1.0); /* no e-notation */
+    assert_string_equal(buf, "sweep [##########                    ]  34% 3430/10000  3430/s  2 s left");
     cli_progress_format(buf, sizeof buf, "compare", 3, 3, 0.5);
     assert_string_equal(buf, "compare [##############################] 100% 3/3  6/s  done in 0.5 s");
 }
