@@ -19,9 +19,6 @@
 
 #define TWO_PI 6.283185307179586476925286766559
 
-/* What a response row is for. */
-enum row_use { USE_SEAT, USE_HEAD, USE_FLOOR, USE_ROLL, USE_PITCH, USE_TRAVEL, USE_SUSPENSION,
-               USE_TYRE, NUSES };
 
 #define MAX_ROWS (4 * MODAL_NSEATS + 2 * MODAL_NWHEELS + 2)
 
@@ -32,17 +29,17 @@ static const struct use_def {
     const char *dof;
     unsigned needed_by;
     int weighting;
-} uses[NUSES] = {
-    [USE_SEAT] = {MODAL_OUT_SEAT, NULL,
+} uses[NRIDE_ROWS] = {
+    [RIDE_SEAT] = {MODAL_OUT_SEAT, NULL,
                   MODAL_RIDE_SEAT | MODAL_RIDE_TOTAL | MODAL_RIDE_SEAT_PCT, MODAL_WK},
-    [USE_HEAD] = {MODAL_OUT_HEAD, NULL, MODAL_RIDE_HEAD, MODAL_WK},
-    [USE_FLOOR] = {MODAL_OUT_FLOOR, NULL,
+    [RIDE_HEAD] = {MODAL_OUT_HEAD, NULL, MODAL_RIDE_HEAD, MODAL_WK},
+    [RIDE_FLOOR] = {MODAL_OUT_FLOOR, NULL,
                    MODAL_RIDE_FLOOR | MODAL_RIDE_TOTAL | MODAL_RIDE_SEAT_PCT, MODAL_WK},
-    [USE_ROLL] = {-1, "roll", MODAL_RIDE_ROTATION | MODAL_RIDE_TOTAL, MODAL_WE},
-    [USE_PITCH] = {-1, "pitch", MODAL_RIDE_ROTATION | MODAL_RIDE_TOTAL, MODAL_WE},
-    [USE_TRAVEL] = {MODAL_OUT_SEAT_TRAVEL, NULL, MODAL_RIDE_TRAVEL, -1},
-    [USE_SUSPENSION] = {MODAL_OUT_SUSPENSION, NULL, MODAL_RIDE_SUSPENSION, -1},
-    [USE_TYRE] = {MODAL_OUT_TYRE_FORCE, NULL, MODAL_RIDE_TYRE, -1},
+    [RIDE_ROLL] = {-1, "roll", MODAL_RIDE_ROTATION | MODAL_RIDE_TOTAL, MODAL_WE},
+    [RIDE_PITCH] = {-1, "pitch", MODAL_RIDE_ROTATION | MODAL_RIDE_TOTAL, MODAL_WE},
+    [RIDE_TRAVEL] = {MODAL_OUT_SEAT_TRAVEL, NULL, MODAL_RIDE_TRAVEL, -1},
+    [RIDE_SUSPENSION] = {MODAL_OUT_SUSPENSION, NULL, MODAL_RIDE_SUSPENSION, -1},
+    [RIDE_TYRE] = {MODAL_OUT_TYRE_FORCE, NULL, MODAL_RIDE_TYRE, -1},
 };
 
 struct modal_ride_ws {
@@ -278,12 +275,12 @@ static int build_rows(const modal_model *m, modal_ride_ws *ws, size_t *nrow, mod
     unsigned want = ws->o.figures;
     int st = MODAL_OK;
     *nrow = 0;
-    for (int u = 0; u < NUSES && st == MODAL_OK; u++) {
+    for (int u = 0; u < NRIDE_ROWS && st == MODAL_OK; u++) {
         if (!(want & uses[u].needed_by))
             continue;
-        if (u == USE_ROLL || u == USE_PITCH)
+        if (u == RIDE_ROLL || u == RIDE_PITCH)
             st = add_row(m, ws, nrow, u, 0, err);
-        else if (u == USE_SUSPENSION || u == USE_TYRE)
+        else if (u == RIDE_SUSPENSION || u == RIDE_TYRE)
             for (int w = 1; w <= MODAL_NWHEELS && st == MODAL_OK; w++)
                 st = add_row(m, ws, nrow, u, w, err);
         else
@@ -304,22 +301,22 @@ static double rms_of(const double complex *H, size_t nf, size_t nrow, size_t o, 
     return sqrt(s);
 }
 
-/* The figure of row o into the result. */
-static void store(modal_ride_result *r, int use, int inst, double value)
+/* contract in ride_impl.h; the sweep's fast path stores its integrals the same way */
+void modal_ride_result_store(modal_ride_result *r, int use, int inst, double value)
 {
     modal_ride_seat *s = inst > 0 ? &r->seat[inst - 1] : NULL;
     modal_ride_wheel *w = inst > 0 ? &r->wheel[inst - 1] : NULL;
     switch (use) {
-    case USE_SEAT: s->aw_seat = value; break;
-    case USE_HEAD: s->aw_head = value; break;
-    case USE_FLOOR: s->aw_floor = value; break;
-    case USE_TRAVEL: s->travel_rms = value; break;
-    case USE_SUSPENSION: w->suspension_rms = value; break;
-    case USE_TYRE: w->tyre_load_rms = value; break;
+    case RIDE_SEAT: s->aw_seat = value; break;
+    case RIDE_HEAD: s->aw_head = value; break;
+    case RIDE_FLOOR: s->aw_floor = value; break;
+    case RIDE_TRAVEL: s->travel_rms = value; break;
+    case RIDE_SUSPENSION: w->suspension_rms = value; break;
+    case RIDE_TYRE: w->tyre_load_rms = value; break;
     default: /* the body's rotations: the same at every seat */
         for (int a = 0; a < MODAL_NSEATS; a++)
             if (r->seat[a].occupied) {
-                if (use == USE_ROLL)
+                if (use == RIDE_ROLL)
                     r->seat[a].aw_rx = value;
                 else
                     r->seat[a].aw_ry = value;
@@ -345,8 +342,8 @@ static int comfort_band(const modal_model *m, const modal_modes *md, const doubl
     for (size_t o = 0; o < nrow; o++) {
         int w = uses[ws->use[o]].weighting;
         const double *wt = w == MODAL_WK ? ws->wk : w == MODAL_WE ? ws->we : NULL;
-        store(r, ws->use[o], ws->inst[o], rms_of(ws->H, nf, nrow, o, ninp, ws->quad, wt,
-                                                 ws->road));
+        double v = rms_of(ws->H, nf, nrow, o, ninp, ws->quad, wt, ws->road);
+        modal_ride_result_store(r, ws->use[o], ws->inst[o], v);
     }
     return MODAL_OK;
 }

@@ -6,6 +6,14 @@
 
 #include "modal/ride.h"
 
+/* What a response row of the ride figures is for; NRIDE_ROWS counts them. */
+enum ride_row { RIDE_SEAT, RIDE_HEAD, RIDE_FLOOR, RIDE_ROLL, RIDE_PITCH, RIDE_TRAVEL,
+                RIDE_SUSPENSION, RIDE_TYRE, NRIDE_ROWS };
+
+/* The integral of one row into the result: the seat's or wheel's field
+ * (instance inst, 1..4), or the body's rotation at every occupied seat. */
+void modal_ride_result_store(modal_ride_result *r, int row, int inst, double value);
+
 /* Every figure NaN (hgcz -1), the occupied flags, speed and exposure set:
  * what modal_ride_evaluate starts from. */
 void modal_ride_result_clear(modal_ride_result *r, const modal_model *m, double speed,

@@ -258,16 +258,15 @@ static void ride_columns(const modal_ride_result *rr, modal_sweep_result *r)
 /* The ride rows behind the sweep's ride columns, as modal_ride_evaluate
  * builds them (ride.c): av_total needs the seat, floor and rotations, SEAT %
  * the seat and floor; then seat travel, suspension and tyre force.  The
- * other figures of modal/ride.h are in no column. */
-enum { RIDE_SEAT, RIDE_FLOOR, RIDE_ROLL, RIDE_PITCH, RIDE_TRAVEL, RIDE_SUSPENSION, RIDE_TYRE,
-       NRIDE };
+ * other figures of modal/ride.h are in no column (RIDE_HEAD: no entry, so
+ * no figure needs it). */
 static const struct {
     int family;      /* modal/outputs.h family, -1: the body DOF `dof` */
     const char *dof;
     int per_wheel;   /* 1: wheels 1..4, 0: occupied seats (or the body once) */
     unsigned needed_by;
     int deriv, weighting;
-} ride_rows[NRIDE] = {
+} ride_rows[NRIDE_ROWS] = {
     [RIDE_SEAT] = {MODAL_OUT_SEAT, NULL, 0, MODAL_RIDE_TOTAL | MODAL_RIDE_SEAT_PCT, MODAL_ACC,
                    MODAL_WK},
     [RIDE_FLOOR] = {MODAL_OUT_FLOOR, NULL, 0, MODAL_RIDE_TOTAL | MODAL_RIDE_SEAT_PCT, MODAL_ACC,
@@ -301,7 +300,7 @@ static size_t ride_channels(const modal_model *m, unsigned figures, modal_fastri
                             int *kind, int *inst)
 {
     size_t n = 0;
-    for (int k = 0; k < NRIDE; k++) {
+    for (int k = 0; k < NRIDE_ROWS; k++) {
         if (!(figures & ride_rows[k].needed_by))
             continue;
         int count = ride_rows[k].family < 0 ? 1 : ride_rows[k].per_wheel ? MODAL_NWHEELS
@@ -323,25 +322,6 @@ static size_t ride_channels(const modal_model *m, unsigned figures, modal_fastri
     return n;
 }
 
-/* The integrals into a ride result as modal_ride_evaluate stores them. */
-static void ride_store(modal_ride_result *rr, int kind, int inst, double v)
-{
-    switch (kind) {
-    case RIDE_SEAT: rr->seat[inst - 1].aw_seat = v; break;
-    case RIDE_FLOOR: rr->seat[inst - 1].aw_floor = v; break;
-    case RIDE_TRAVEL: rr->seat[inst - 1].travel_rms = v; break;
-    case RIDE_SUSPENSION: rr->wheel[inst - 1].suspension_rms = v; break;
-    case RIDE_TYRE: rr->wheel[inst - 1].tyre_load_rms = v; break;
-    default: /* the body's rotations: the same at every occupied seat */
-        for (int a = 0; a < MODAL_NSEATS; a++)
-            if (rr->seat[a].occupied) {
-                if (kind == RIDE_ROLL)
-                    rr->seat[a].aw_rx = v;
-                else
-                    rr->seat[a].aw_ry = v;
-            }
-    }
-}
 
 /* The frequencies, a_w and ride figures by the fast path; 1 if it gave
  * them, 0 if the option must take the exact path (see the top of this
@@ -380,7 +360,7 @@ static int fast_figures(const modal_model *m, const modal_sweep_opts *o, double 
         modal_ride_result *rr = &ws->rres;
         modal_ride_result_clear(rr, m, v, ws->ropts.exposure_s);
         for (size_t i = 0; i < nride; i++)
-            ride_store(rr, kind[i], inst[i], fr->value[nloc + i]);
+            modal_ride_result_store(rr, kind[i], inst[i], fr->value[nloc + i]);
         modal_ride_result_derive(m, &ws->ropts, rr);
         ride_columns(rr, r);
     }
