@@ -47,8 +47,8 @@
  * floor, seat travel, suspension, tyre force, pitch, roll within 1e-8 of
  * the dense direct solve (asserted; measured ~1e-12).
  *
- * Cost per option, instructions (callgrind, steady state; bench_option
- * --only N) and median wall time on the shared 2-core VM, one thread,
+ * Cost per option, instructions (callgrind, steady state; the option
+ * benchmark timing one evaluation) and median wall time on the shared 2-core VM, one thread,
  * parameters set + model built (0.63 M, 29 us) included:
  *   today, modal_sweep_evaluate                          37.5 M   2.7-4.8 ms
  *     of it dsygvd 39 + labels 1.7 M, dgeev 78 + V^-1 + matching 24.9 M,
@@ -66,7 +66,7 @@
  * In the sweep (sweep_eval.c: FULLMODES, then the damping ratios of the
  * damped modes by modal_fastride_min_damping, which decide whether the
  * grid resolves every mode): 8.1 M instructions per option of a seat sweep
- * (callgrind, 100 -> 1000 options of `modal sweep --threads 1`): this
+ * (callgrind, 100 -> 1000 options of a one-thread sweep): this
  * evaluation 3.75 M, the damped eigenvalues of the halves (dgeev without
  * vectors, 40 and 38 states) 3.6 M, the model 0.57 M.  For the damping a
  * bound without eigenvalues was tried and is not used: Gershgorin discs of

@@ -378,7 +378,8 @@ static int unknown_name(modal_error *err, const char *where, const char *name)
                            modal_did_you_mean(hint, sizeof hint, modal_param_suggest(name)));
 }
 
-/* Note a deprecated name used at `where` ("--set 'seat.x=1': "). */
+/* Note a deprecated name used at `where` (the caller's origin of the
+ * assignment, e.g. "assignment 'seat.x=1': "). */
 static void note_renamed(modal_params *p, const char *where, const char *name, int id, int inst)
 {
     char now[96];

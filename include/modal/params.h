@@ -167,7 +167,7 @@ int modal_params_validate(const modal_params *p, modal_error *err);
 /* Notes about how the values were given that are not errors: one for each
  * use of a deprecated name, e.g.
  *   "old.ini:40: [seat] x is deprecated: it is now lateral_offset"
- *   "--set 'seat.y=1': seat.y is deprecated: it is now seat.longitudinal_offset"
+ *   "assignment 'seat.y=1': seat.y is deprecated: it is now seat.longitudinal_offset"
  * (the file and line, or the assignment's origin).  The library does not
  * print them; a program shows them as it sees fit.  modal_params_note
  * returns the i-th (0-based) note, NULL past the last; at most

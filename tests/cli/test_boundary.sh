@@ -1,6 +1,9 @@
 #!/bin/sh
 # The line between libmodal (lib/, include/modal/) and the modal tool (src/):
 # no string literal of the library names a command-line option ("--fmin"),
+# nor does a comment of it (a contract in the library's terms: the key or
+# argument, not the tool's spelling; a build command such as pkg-config's
+# is no option of the tool),
 # the library prints nothing and never exits, and no header includes itself
 # through others (lib/, include/modal/, src/).  Reads the sources only.
 . "$(dirname "$0")/lib.sh"
@@ -52,6 +55,19 @@ if kind == 'options':
                 print('%s:%d: "%s" names a command-line option (%s); say it in the '
                       "library's terms (the argument or key) and let the tool name the option"
                       % (os.path.relpath(f, root), line, s, m.group(0)))
+elif kind == 'comments':
+    opt = re.compile(r'(?<![A-Za-z0-9_\[-])--[a-z][a-z-]*')
+    for f in lib:
+        text = open(f, errors='replace').read()
+        code = strip(text)
+        for m in re.finditer(r'/\*.*?\*/|//[^\n]*', text, re.S):
+            line0 = text.count('\n', 0, m.start()) + 1
+            for k, l in enumerate(m.group(0).split('\n')):
+                o = opt.search(l)
+                if o and 'pkg-config' not in l:
+                    print('%s:%d: a comment names a command-line option (%s); the library '
+                          'speaks of keys and arguments' % (os.path.relpath(f, root), line0 + k,
+                                                            o.group(0)))
 elif kind == 'quiet':
     calls = re.compile(r'\b(printf|vprintf|puts|putchar|perror|exit|_Exit|abort|system)\s*\(|'
                        r'\b(stdout|stderr|stdin)\b')
@@ -89,10 +105,11 @@ elif kind == 'cycles':
 EOF
 }
 
-for kind in options quiet cycles; do
+for kind in options comments quiet cycles; do
   out=$(boundary_check "$kind")
   case $kind in
     options) name=boundary_no_option_in_library_strings;;
+    comments) name=boundary_no_option_in_library_comments;;
     quiet) name=boundary_library_prints_nothing;;
     cycles) name=boundary_no_include_cycles;;
   esac
