@@ -318,40 +318,53 @@ typedef struct crit_def {
     size_t offset;
     const char *unit;
     unsigned figures; /* MODAL_RIDE_* bits it needs; 0: not a ride column */
+    int seat;         /* the seat (1..4) it belongs to, 0: none */
 } crit_def;
 
 /* Column order of the CSV and JSON writers: today's columns first, the ride
  * columns (computed only when asked) after head_acc_peak. */
-#define CRIT(name, field, unit) { name, offsetof(modal_sweep_result, field), unit, 0 }
-#define RIDE(name, field, unit, fig) { name, offsetof(modal_sweep_result, field), unit, fig }
-#define RIDE4(pre, post, field, unit, fig) \
-    RIDE(pre "1" post, field[0], unit, fig), RIDE(pre "2" post, field[1], unit, fig), \
-    RIDE(pre "3" post, field[2], unit, fig), RIDE(pre "4" post, field[3], unit, fig)
+#define CRIT(name, field, unit) { name, offsetof(modal_sweep_result, field), unit, 0, 0 }
+#define SEATCRIT(name, field, unit, a) \
+    { name, offsetof(modal_sweep_result, field), unit, 0, a }
+#define RIDE(name, field, unit, fig) { name, offsetof(modal_sweep_result, field), unit, fig, 0 }
+#define RIDEA(name, field, unit, fig, a) \
+    { name, offsetof(modal_sweep_result, field), unit, fig, a }
+/* per seat (seats 1): seat a; per wheel (seats 0): no seat */
+#define RIDE4(pre, post, field, unit, fig, seats) \
+    RIDEA(pre "1" post, field[0], unit, fig, (seats) * 1), \
+    RIDEA(pre "2" post, field[1], unit, fig, (seats) * 2), \
+    RIDEA(pre "3" post, field[2], unit, fig, (seats) * 3), \
+    RIDEA(pre "4" post, field[3], unit, fig, (seats) * 4)
 static const crit_def criteria[] = {
     CRIT("f_bounce_hz", f_bounce_hz, "Hz"), CRIT("f_seat_hz", f_seat_hz, "Hz"),
     CRIT("f_head_hz", f_head_hz, "Hz"),
-    CRIT("seat1_aw", aw_seat[0], "m/s^2"), CRIT("seat2_aw", aw_seat[1], "m/s^2"),
-    CRIT("seat3_aw", aw_seat[2], "m/s^2"), CRIT("seat4_aw", aw_seat[3], "m/s^2"),
-    CRIT("head1_aw", aw_head[0], "m/s^2"), CRIT("head2_aw", aw_head[1], "m/s^2"),
-    CRIT("head3_aw", aw_head[2], "m/s^2"), CRIT("head4_aw", aw_head[3], "m/s^2"),
+    SEATCRIT("seat1_aw", aw_seat[0], "m/s^2", 1), SEATCRIT("seat2_aw", aw_seat[1], "m/s^2", 2),
+    SEATCRIT("seat3_aw", aw_seat[2], "m/s^2", 3), SEATCRIT("seat4_aw", aw_seat[3], "m/s^2", 4),
+    SEATCRIT("head1_aw", aw_head[0], "m/s^2", 1), SEATCRIT("head2_aw", aw_head[1], "m/s^2", 2),
+    SEATCRIT("head3_aw", aw_head[2], "m/s^2", 3), SEATCRIT("head4_aw", aw_head[3], "m/s^2", 4),
     CRIT("seat_aw_max", seat_aw_max, "m/s^2"), CRIT("head_aw_max", head_aw_max, "m/s^2"),
     CRIT("seat_aw_mean", seat_aw_mean, "m/s^2"), CRIT("head_aw_mean", head_aw_mean, "m/s^2"),
     CRIT("head_acc_peak", head_acc_peak, "m/s^2"),
-    RIDE4("seat", "_av", av, "m/s^2", MODAL_RIDE_TOTAL),
+    RIDE4("seat", "_av", av, "m/s^2", MODAL_RIDE_TOTAL, 1),
     RIDE("av_max", av_max, "m/s^2", MODAL_RIDE_TOTAL),
-    RIDE4("seat", "_pct", seat_pct, "%", MODAL_RIDE_SEAT_PCT),
+    RIDE4("seat", "_pct", seat_pct, "%", MODAL_RIDE_SEAT_PCT, 1),
     RIDE("seat_pct_max", seat_pct_max, "%", MODAL_RIDE_SEAT_PCT),
-    RIDE4("seat", "_travel_rms", travel_rms, "m", MODAL_RIDE_TRAVEL),
+    RIDE4("seat", "_travel_rms", travel_rms, "m", MODAL_RIDE_TRAVEL, 1),
     RIDE("seat_travel_rms_max", travel_rms_max, "m", MODAL_RIDE_TRAVEL),
-    RIDE4("wheel", "_suspension_rms", suspension_rms, "m", MODAL_RIDE_SUSPENSION),
+    RIDE4("wheel", "_suspension_rms", suspension_rms, "m", MODAL_RIDE_SUSPENSION, 0),
     RIDE("suspension_rms_max", suspension_rms_max, "m", MODAL_RIDE_SUSPENSION),
-    RIDE4("wheel", "_tyre_load_ratio", tyre_load_ratio, "1", MODAL_RIDE_TYRE),
+    RIDE4("wheel", "_tyre_load_ratio", tyre_load_ratio, "1", MODAL_RIDE_TYRE, 0),
     RIDE("tyre_load_ratio_max", tyre_load_ratio_max, "1", MODAL_RIDE_TYRE),
-    RIDE4("seat", "_sag", sag, "m", MODAL_RIDE_STATIC),
+    RIDE4("seat", "_sag", sag, "m", MODAL_RIDE_STATIC, 1),
     RIDE("seat_sag_max", sag_max, "m", MODAL_RIDE_STATIC),
     RIDE("suspension_sag_max", suspension_sag_max, "m", MODAL_RIDE_STATIC),
 };
 #define NCRITERIA ((int)(sizeof criteria / sizeof criteria[0]))
+
+int modal_sweep_criterion_seat(int id)
+{
+    return id >= 0 && id < NCRITERIA ? criteria[id].seat : 0;
+}
 
 int modal_sweep_ncriteria(void)
 {

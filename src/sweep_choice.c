@@ -279,15 +279,6 @@ static void no_feasible(FILE *f, const char *prefix, const sweep_choice *ch,
     fputc('\n', f);
 }
 
-/* The seat (1..4) a criterion belongs to: "seat3_av", "head2_aw"; 0 if none. */
-static int criterion_seat(int id)
-{
-    const char *n = modal_sweep_criterion_name(id);
-    if (!n || (strncmp(n, "seat", 4) != 0 && strncmp(n, "head", 4) != 0))
-        return 0;
-    return n[4] >= '1' && n[4] <= '4' && n[5] == '_' ? n[4] - '0' : 0;
-}
-
 static int empty_seat(const modal_params *p, int seat)
 {
     char key[32];
@@ -304,14 +295,14 @@ static int refuse_empty(const char *opt, int id, int seat)
 
 int sweep_choice_check_seats(const sweep_choice *ch, const modal_params *p)
 {
-    int seat = criterion_seat(ch->crit);
+    int seat = modal_sweep_criterion_seat(ch->crit);
     if (seat && empty_seat(p, seat))
         return refuse_empty(ch->maximize ? "--maximize" : "--minimize", ch->crit, seat);
     for (size_t k = 0; k < ch->ncons; k++)
-        if ((seat = criterion_seat(ch->cons[k].crit)) != 0 && empty_seat(p, seat))
+        if ((seat = modal_sweep_criterion_seat(ch->cons[k].crit)) != 0 && empty_seat(p, seat))
             return refuse_empty("--subject-to", ch->cons[k].crit, seat);
     for (size_t k = 0; k < ch->npareto; k++)
-        if ((seat = criterion_seat(ch->pareto[k])) != 0 && empty_seat(p, seat))
+        if ((seat = modal_sweep_criterion_seat(ch->pareto[k])) != 0 && empty_seat(p, seat))
             return refuse_empty("--pareto", ch->pareto[k], seat);
     return 0;
 }

@@ -178,6 +178,7 @@ typedef struct modal_sweep_result {
 int modal_sweep_criterion_lookup(const char *name);
 const char *modal_sweep_criterion_name(int id);  /* NULL if out of range */
 const char *modal_sweep_criterion_unit(int id);  /* "Hz", "m/s^2", "%", "m", "1"; NULL */
+int modal_sweep_criterion_seat(int id); /* the seat 1..4 of a per-seat column; 0: none */
 int modal_sweep_ncriteria(void);
 double modal_sweep_criterion_value(const modal_sweep_result *r, int id); /* NaN if bad id */
 

@@ -222,7 +222,23 @@ void report_section_pictures(doc *d, const report_ctx *r)
 
 /* ------------------------------------------------------------ details */
 
-static int details_comfort(doc *d, const report_ctx *r)
+/* The notes of a CSV the tool wrote ("# note: ..." lines above its header:
+ * values it wrote as 0 at the noise floor), each prefixed with where. */
+static void csv_notes(report_ctx *r, const char *path, const char *where)
+{
+    FILE *f = fopen(path, "r");
+    char line[2048];
+    if (!f)
+        return;
+    while (fgets(line, sizeof line, f) && line[0] == '#') {
+        line[strcspn(line, "\n")] = '\0';
+        if (strncmp(line, "# note: ", 8) == 0)
+            cli_notes_add(&r->notes, "%s: %s", where, line + 8);
+    }
+    fclose(f);
+}
+
+static int details_comfort(doc *d, report_ctx *r)
 {
     char path[4200], text[768];
     plot_path(&r->job, "comfort.csv", path, sizeof path);
@@ -230,6 +246,7 @@ static int details_comfort(doc *d, const report_ctx *r)
     int rc = cli_csv_read(path, &t);
     if (rc != 0)
         return rc;
+    csv_notes(r, path, "Comfort table");
     doc_heading(d, 3, "Comfort (ISO 2631-1)");
     snprintf(text, sizeof text,
              "Frequency-weighted r.m.s. acceleration a_w (Wk, 0.5-80 Hz) and the unweighted "
@@ -257,21 +274,6 @@ static int details_comfort(doc *d, const report_ctx *r)
     return 0;
 }
 
-/* The notes of a CSV the tool wrote ("# note: ..." lines above its header:
- * values it wrote as 0 at the noise floor), each prefixed with where. */
-static void csv_notes(report_ctx *r, const char *path, const char *where)
-{
-    FILE *f = fopen(path, "r");
-    char line[2048];
-    if (!f)
-        return;
-    while (fgets(line, sizeof line, f) && line[0] == '#') {
-        line[strcspn(line, "\n")] = '\0';
-        if (strncmp(line, "# note: ", 8) == 0)
-            cli_notes_add(&r->notes, "%s: %s", where, line + 8);
-    }
-    fclose(f);
-}
 
 /* The long CSV of `modal ride` as one table: a row per quantity and kind
  * of location, a column per seat or wheel 1..4 ("-": an empty seat). */

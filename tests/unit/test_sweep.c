@@ -305,6 +305,16 @@ static void test_criteria_available(void **state)
                         "%");
     assert_string_equal(modal_sweep_criterion_suggest("seat_travel_rms_mx"),
                         "seat_travel_rms_max");
+    /* the seat of a per-seat column, from the table: every seatN_/headN_ name */
+    for (int id = 0; id < modal_sweep_ncriteria(); id++) {
+        const char *n = modal_sweep_criterion_name(id);
+        int want = (strncmp(n, "seat", 4) == 0 || strncmp(n, "head", 4) == 0) && n[4] >= '1' &&
+                           n[4] <= '4' && n[5] == '_' ? n[4] - '0' : 0;
+        assert_int_equal(modal_sweep_criterion_seat(id), want);
+    }
+    assert_int_equal(modal_sweep_criterion_seat(modal_sweep_criterion_lookup("seat3_sag")), 3);
+    assert_int_equal(modal_sweep_criterion_seat(modal_sweep_criterion_lookup("wheel2_tyre_load_ratio")), 0);
+    assert_int_equal(modal_sweep_criterion_seat(-1), 0);
     static const char *const contract[] = {
         "seat1_av", "av_max", "seat4_pct", "seat_pct_max", "seat2_travel_rms",
         "seat_travel_rms_max", "wheel3_suspension_rms", "suspension_rms_max",
