@@ -38,9 +38,10 @@ LDLIBS  += $(PKG_LIBS) -lpthread -lm
 #     at start; OPENBLAS_NUM_THREADS=1 is set before OpenBLAS's constructor
 #     runs, so no BLAS thread is started (src/link/blas_one_thread.c); no
 #     libgfortran or libquadmath (src/link/fortran_concat.c has the one
-#     Fortran run-time routine LAPACK calls).  The threaded OpenBLAS, not the
-#     serial one: Debian's serial build is not safe to call from the sweep's
-#     threads.
+#     Fortran run-time routine LAPACK calls); OpenBLAS's mmap wrapped so that
+#     its work buffer is advised as huge pages (src/link/blas_buffer.c).  The
+#     threaded OpenBLAS, not the serial one: Debian's serial build is not safe
+#     to call from the sweep's threads.
 #   shared: libmodal.a with the system's shared LAPACKE, OpenBLAS, FFTW and
 #     inih (pkg-config), as distributions link; OpenBLAS then starts its
 #     threads before main unless OPENBLAS_NUM_THREADS=1 is set.
@@ -54,7 +55,7 @@ NLOPT_A := $(BUILD)/nlopt/libnlopt.a
 STATIC_LIBS = -llapacke $(OPENBLAS_A) -lfftw3 -linih -ljansson $(NLOPT_A) -lgfortran -lquadmath -lpthread -lm
 LINK_OBJ := $(patsubst src/link/%.c,$(BUILD)/obj/link/%.o,$(wildcard src/link/*.c))
 ifeq ($(MODAL_LINK),static)
-TOOL_LINK = -static $(LINK_OBJ) $(BUILD)/libmodal.a $(STATIC_LIBS)
+TOOL_LINK = -static -Wl,--wrap=mmap $(LINK_OBJ) $(BUILD)/libmodal.a $(STATIC_LIBS)
 TOOL_LINK_DEPS = $(LINK_OBJ) $(NLOPT_A)
 else ifeq ($(MODAL_LINK),shared)
 TOOL_LINK = $(BUILD)/libmodal.a $(TOOL_PKG_LIBS) $(LDLIBS)

@@ -172,12 +172,22 @@ int modal_modes_first_of_group(const modal_modes *md, int group)
     return -1;
 }
 
-modal_modes *modal_modes_create(const modal_model *m, modal_error *err)
+static modal_modes *create_damped(const modal_model *m, int inverse, modal_error *err)
 {
     modal_modes *md = modal_modes_create_undamped(m, err);
-    if (md && modal_modes_damped(m, md, err) != MODAL_OK) {
+    if (md && modal_modes_damped(m, md, inverse, err) != MODAL_OK) {
         modal_modes_destroy(md);
         return NULL;
     }
     return md;
+}
+
+modal_modes *modal_modes_create(const modal_model *m, modal_error *err)
+{
+    return create_damped(m, 1, err);
+}
+
+modal_modes *modal_modes_create_no_inverse(const modal_model *m, modal_error *err)
+{
+    return create_damped(m, 0, err);
 }

@@ -62,7 +62,7 @@ void modal_modes_unpack_vectors(size_t ns, const double *wr, const double *wi, c
     }
 }
 
-static int eigen_decompose(const modal_model *m, modal_modes *md, modal_error *err)
+static int eigen_decompose(const modal_model *m, modal_modes *md, int inverse, modal_error *err)
 {
     size_t ns = 2 * m->n;
     int status = MODAL_OK;
@@ -82,6 +82,8 @@ static int eigen_decompose(const modal_model *m, modal_modes *md, modal_error *e
         goto cleanup;
     }
     modal_modes_unpack_vectors(ns, wr, wi, vr, md->lambda, md->V);
+    if (!inverse)
+        goto cleanup;
     memcpy(md->Vinv, md->V, ns * ns * sizeof *md->Vinv);
     info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, (lapack_int)ns, (lapack_int)ns, md->Vinv,
                           (lapack_int)ns, ipiv);
@@ -243,23 +245,23 @@ static void summarise(modal_modes *md, item *items, size_t nitems, int *fill)
     }
 }
 
-int modal_modes_damped(const modal_model *m, modal_modes *md, modal_error *err)
+int modal_modes_damped(const modal_model *m, modal_modes *md, int inverse, modal_error *err)
 {
     size_t n = m->n, ns = 2 * n;
     int nclusters = md->cluster[n - 1] + 1, status;
     md->ns = ns;
     md->lambda = malloc(ns * sizeof *md->lambda);
     md->V = malloc(ns * ns * sizeof *md->V);
-    md->Vinv = malloc(ns * ns * sizeof *md->Vinv);
+    md->Vinv = inverse ? malloc(ns * ns * sizeof *md->Vinv) : NULL;
     md->match = calloc(ns, sizeof *md->match);
     item *items = malloc(ns * sizeof *items);
     double *scores = malloc(ns * (size_t)nclusters * sizeof *scores);
     int *slots = calloc((size_t)nclusters, sizeof *slots), *fill = calloc(n, sizeof *fill);
-    if (!md->lambda || !md->V || !md->Vinv || !md->match || !items || !scores || !slots || !fill) {
+    if (!md->lambda || !md->V || (inverse && !md->Vinv) || !md->match || !items || !scores || !slots || !fill) {
         status = modal_error_set(err, MODAL_ENOMEM, "out of memory for the damped modes");
         goto cleanup;
     }
-    if ((status = eigen_decompose(m, md, err)) != MODAL_OK)
+    if ((status = eigen_decompose(m, md, inverse, err)) != MODAL_OK)
         goto cleanup;
     size_t nitems = 0;
     for (size_t j = 0; j < ns; j++) {

@@ -4,9 +4,9 @@
 
 #include "modal/modes.h"
 
-/* Fill lambda, V, Vinv, match and the per-mode damped summary of md, whose
- * undamped part is already computed. */
-int modal_modes_damped(const modal_model *m, modal_modes *md, modal_error *err);
+/* Fill lambda, V, Vinv (only with inverse), match and the per-mode damped
+ * summary of md, whose undamped part is already computed. */
+int modal_modes_damped(const modal_model *m, modal_modes *md, int inverse, modal_error *err);
 
 /* Eigenvalues and right eigenvectors of LAPACKE_dgeev (wr, wi, vr; ns x ns)
  * as complex lambda and V: dgeev stores a complex pair's vectors as two real

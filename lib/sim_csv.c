@@ -12,6 +12,10 @@
 
 #include "thread_impl.h"
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
 /* Rows are buffered in chunks of CSV_CHUNK samples, in a ring of CSV_SLOTS
  * slots.  A helper thread (one per writer) formats the filled chunks and
  * writes them, in order: the write() into the page cache costs about as
@@ -36,7 +40,7 @@ typedef struct csv_slot {
 
 struct modal_sim_csv {
     FILE *f;
-    size_t nout, ncol;
+    size_t nout, ncol;  /* ncol: 1 + 3 nout values, rounded up to even (the row stride) */
     unsigned char *value_only; /* nout: 1 writes x alone (a force), else x, v, a */
     csv_slot slot[CSV_SLOTS];
     size_t nfill;       /* chunks handed over; the caller fills chunk nfill */
@@ -262,7 +266,7 @@ static void csv_start_helper(csv_writer *w)
     if (pthread_mutex_init(&w->mu, NULL) != 0)
         return;
     if (pthread_cond_init(&w->cv, NULL) == 0) {
-        w->has_thread = modal_thread_create(&w->th, csv_helper, w) == 0;
+        w->has_thread = modal_thread_create_beside(&w->th, csv_helper, w) == 0;
         if (!w->has_thread)
             pthread_cond_destroy(&w->cv);
     }
@@ -309,7 +313,7 @@ modal_sim_csv *modal_sim_csv_create_values(FILE *f, const char *const *names, si
     }
     if (value_only)
         memcpy(w->value_only, value_only, nout);
-    w->ncol = 1 + 3 * nout;
+    w->ncol = (1 + 3 * nout + 1) & ~(size_t)1;
     size_t rowlen = w->ncol * CSV_MAXFIELD + 2;
     for (int k = 0; k < CSV_SLOTS; k++) {
         w->slot[k].vals = malloc(CSV_CHUNK * w->ncol * sizeof(double));
@@ -346,11 +350,52 @@ void modal_sim_csv_destroy(modal_sim_csv *w)
     free(w);
 }
 
+/* The rows go to the helper's core.  Streaming stores keep them out of this
+ * core's cache, so that refilling a slot the helper has read needs no
+ * ownership request to the other core: `modal step` spent 2-3 ms of its 25 s
+ * run on those.  A whole row at a time (rows start 16-byte aligned): a line
+ * written partly by ordinary stores would be fetched after all.  Without a
+ * helper, or for rows longer than STREAM_MAX, ordinary stores. */
+#define STREAM_MAX 128
+
+static void put_row(double *row, size_t ncol, double t, const double *x, const double *v,
+                    const double *a, size_t nout, int streamed)
+{
+#ifdef __SSE2__
+    if (streamed && ncol <= STREAM_MAX) {
+        double tmp[STREAM_MAX];
+        tmp[0] = t;
+        memcpy(tmp + 1, x, nout * sizeof *tmp);
+        memcpy(tmp + 1 + nout, v, nout * sizeof *tmp);
+        memcpy(tmp + 1 + 2 * nout, a, nout * sizeof *tmp);
+        tmp[ncol - 1] = ncol > 1 + 3 * nout ? 0.0 : tmp[ncol - 1]; /* the pad */
+        for (size_t i = 0; i < ncol; i += 2)
+            _mm_stream_pd(row + i, _mm_loadu_pd(tmp + i));
+        return;
+    }
+#else
+    (void)streamed;
+#endif
+    row[0] = t;
+    memcpy(row + 1, x, nout * sizeof *row);
+    memcpy(row + 1 + nout, v, nout * sizeof *row);
+    memcpy(row + 1 + 2 * nout, a, nout * sizeof *row);
+}
+
+/* Streamed rows are ordered before the slot changes hands. */
+static void stream_fence(void)
+{
+#ifdef __SSE2__
+    _mm_sfence();
+#endif
+}
+
 /* Hand the filled chunk over (formatting it here if the helper is behind,
  * or `self`) and wait until the next slot is free. */
 static void csv_submit(csv_writer *w, int self)
 {
     csv_slot *c = &w->slot[w->nfill % CSV_SLOTS];
+    stream_fence();
     if (!w->has_thread) {
         fmt_chunk(c, w->ncol, w->nout, w->value_only);
         if (!w->failed)
@@ -388,10 +433,7 @@ int modal_sim_csv_sample(void *ctx, size_t k, double t, const double *x, const d
         return 1;
     csv_slot *c = &w->slot[w->nfill % CSV_SLOTS];
     double *row = c->vals + c->nrow * w->ncol;
-    row[0] = t;
-    memcpy(row + 1, x, nout * sizeof(double));
-    memcpy(row + 1 + nout, v, nout * sizeof(double));
-    memcpy(row + 1 + 2 * nout, a, nout * sizeof(double));
+    put_row(row, w->ncol, t, x, v, a, nout, w->has_thread);
     if (++c->nrow == CSV_CHUNK)
         csv_submit(w, 0);
     return w->failed_seen != 0;

@@ -25,7 +25,9 @@ static int flush(modal_sim *s, size_t nb, run_ctx *rc)
     if (nb == 0)
         return 0;
     size_t nx = s->ns + 2 * NR + s->mnl, ny = 3 * s->nout, no = s->nout;
-    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)ny, (int)nb, (int)nx, 1.0,
+    /* the settling pass looks at x alone: its v and a rows are not formed */
+    size_t rows = rc->band && !rc->fn ? no : ny;
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)rows, (int)nb, (int)nx, 1.0,
                 s->Cout, (int)ny, s->Xb, (int)nx, 0.0, s->Yb, (int)ny);
     for (size_t j = 0; j < nb; j++) {
         const double *y = s->Yb + j * ny;

@@ -80,9 +80,10 @@ void modal_sim_xranges_add(modal_sim_xranges *xr, const double *x)
         return;
     }
     double *lo = xr->lo + (xr->len - 1) * no, *hi = xr->hi + (xr->len - 1) * no;
-    for (size_t i = 0; i < no; i++) {
-        lo[i] = fmin(lo[i], x[i]);
-        hi[i] = fmax(hi[i], x[i]);
+    for (size_t i = 0; i < no; i++) { /* fmin/fmax are calls, a tenth of a step run */
+        double v = x[i];
+        lo[i] = v < lo[i] || isnan(lo[i]) ? v : lo[i];
+        hi[i] = v > hi[i] || isnan(hi[i]) ? v : hi[i];
     }
     xr->fill++;
 }

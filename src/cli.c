@@ -310,6 +310,12 @@ int cli_parse(cli_common *c, int argc, char **argv, const char *usage, const cli
 
 int cli_build(cli_common *c, modal_model **model, modal_modes **modes)
 {
+    return cli_build_modes(c, model, modes, CLI_MODES_FULL);
+}
+
+int cli_build_modes(cli_common *c, modal_model **model, modal_modes **modes,
+                    cli_modes_kind kind)
+{
     modal_error err;
     modal_error_clear(&err);
     *model = modal_model_create(c->params, &err);
@@ -321,7 +327,9 @@ int cli_build(cli_common *c, modal_model **model, modal_modes **modes)
                         "at zero deflection\n");
     if (!modes)
         return 0;
-    *modes = modal_modes_create(*model, &err);
+    *modes = kind == CLI_MODES_UNDAMPED ? modal_modes_create_undamped(*model, &err)
+             : kind == CLI_MODES_REPORT  ? modal_modes_create_no_inverse(*model, &err)
+                                         : modal_modes_create(*model, &err);
     if (!*modes) {
         modal_model_destroy(*model);
         *model = NULL;

@@ -71,6 +71,12 @@ int cli_common_load(cli_common *c);
 /* Build model (and optionally modes) from c->params; print errors. */
 int cli_build(cli_common *c, modal_model **model, modal_modes **modes);
 
+/* What cli_build_modes computes: the modes a command reports need neither V^-1
+ * (CLI_MODES_REPORT) nor, for the undamped shapes, the state matrix. */
+typedef enum { CLI_MODES_FULL, CLI_MODES_REPORT, CLI_MODES_UNDAMPED } cli_modes_kind;
+int cli_build_modes(cli_common *c, modal_model **model, modal_modes **modes,
+                    cli_modes_kind kind);
+
 /* "-" as a parameter file reads the parameters from standard input, once
  * per process (at most CLI_STDIN_MAX bytes); messages name it CLI_STDIN_NAME
  * ("<stdin>:3: unknown key ...").  cli_stdin_text returns the text (NULL

@@ -72,48 +72,58 @@ static int digits(double a, uint64_t *n, int *x)
 }
 #endif
 
-/* n's ten digits, sign and exponent x laid out as %.10g. */
+static const char digit_pairs[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+/* n's ten digits, sign and exponent x laid out as %.10g.  Digits two at a
+ * time from a table and copies of fixed length (inlined; a call per copy
+ * was a third of the cost): they may write past the end, within
+ * CLI_G10_MAX, and the length says where the number ends. */
 static size_t layout(char *buf, int neg, uint64_t n, int x)
 {
-    char d[10];
-    for (int i = 9; i >= 0; i--) {
-        d[i] = (char)('0' + n % 10);
-        n /= 10;
-    }
+    char d[24]; /* the ten digits, then room for the fixed-length copies */
+    uint32_t hi = (uint32_t)(n / 100000000u), lo = (uint32_t)(n % 100000000u);
+    uint32_t a = lo / 10000u, b = lo % 10000u;
+    memcpy(d, digit_pairs + 2 * hi, 2);
+    memcpy(d + 2, digit_pairs + 2 * (a / 100u), 2);
+    memcpy(d + 4, digit_pairs + 2 * (a % 100u), 2);
+    memcpy(d + 6, digit_pairs + 2 * (b / 100u), 2);
+    memcpy(d + 8, digit_pairs + 2 * (b % 100u), 2);
+    memset(d + 10, '0', sizeof d - 10);
     int last = 9; /* the last significant digit */
     while (last > 0 && d[last] == '0')
         last--;
     char *p = buf;
-    if (neg)
-        *p++ = '-';
+    *p = '-';
+    p += neg;
     if (x < -4 || x >= 10) {
         *p++ = d[0];
         if (last > 0) {
-            *p++ = '.';
-            memcpy(p, d + 1, (size_t)last);
-            p += last;
+            *p = '.';
+            memcpy(p + 1, d + 1, 10);
+            p += 1 + last;
         }
         *p++ = 'e';
         *p++ = x < 0 ? '-' : '+';
         int ax = x < 0 ? -x : x;
         if (ax >= 100)
             *p++ = (char)('0' + ax / 100);
-        *p++ = (char)('0' + ax / 10 % 10);
-        *p++ = (char)('0' + ax % 10);
+        memcpy(p, digit_pairs + 2 * (ax % 100), 2);
+        p += 2;
     } else if (x >= 0) {
-        memcpy(p, d, (size_t)x + 1);
+        memcpy(p, d, 10);
         p += x + 1;
         if (last > x) {
-            *p++ = '.';
-            memcpy(p, d + x + 1, (size_t)(last - x));
-            p += last - x;
+            *p = '.';
+            memcpy(p + 1, d + x + 1, 10);
+            p += 1 + (last - x);
         }
     } else {
-        *p++ = '0';
-        *p++ = '.';
-        for (int z = 0; z < -x - 1; z++)
-            *p++ = '0';
-        memcpy(p, d, (size_t)last + 1);
+        memcpy(p, "0.0000", 6);
+        p += 1 - x; /* "0." and -x - 1 zeros */
+        memcpy(p, d, 10);
         p += last + 1;
     }
     *p = '\0';

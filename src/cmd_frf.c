@@ -134,6 +134,7 @@ typedef struct frf_result {
     size_t *ia, *ib;      /* nout: column of an output's dof and of its ref */
     double complex *H;    /* nf x ndof x ninp */
     unsigned char *zero;  /* nf x nout x ninp: at the noise floor, written as 0 */
+    double *mag;          /* nf x nout x ninp: |computed|, taken once (cabs is a call) */
     size_t ref[3];        /* columns of body_bounce, pitch, roll: the scale of the floor */
     size_t nref;
     int db;               /* magnitudes written in dB */
@@ -149,6 +150,7 @@ static void result_free(frf_result *r)
     free(r->ib);
     free(r->H);
     free(r->zero);
+    free(r->mag);
     free(r->phase);
 }
 
@@ -209,7 +211,8 @@ static double phase_deg(double complex h)
 /* The magnitude written: |H|, or 20 log10 |H| with --db (NaN for 0). */
 static double mag_of(const frf_result *r, size_t k, size_t o, size_t t)
 {
-    double a = cabs(value(r, k, o, t));
+    size_t i = (k * r->nout + o) * r->ninp + t;
+    double a = r->zero[i] ? 0.0 : r->mag[i];
     return !r->db ? a : (a > 0.0 ? 20.0 * log10(a) : NAN);
 }
 
@@ -293,16 +296,22 @@ static int noise_floor(const modal_model *m, frf_result *r, cli_notes *nt)
     size_t n = r->nf * r->nout * r->ninp;
     size_t *count = calloc(r->nout ? r->nout : 1, sizeof *count);
     r->zero = calloc(n ? n : 1, 1);
-    if (!count || !r->zero) {
+    r->mag = malloc((n ? n : 1) * sizeof *r->mag);
+    if (!count || !r->zero || !r->mag) {
         free(count);
         return cli_fail(NULL, MODAL_ENOMEM);
     }
+    for (size_t k = 0; k < r->nf; k++)
+        for (size_t o = 0; o < r->nout; o++)
+            for (size_t t = 0; t < r->ninp; t++)
+                r->mag[(k * r->nout + o) * r->ninp + t] = cabs(computed(r, k, o, t));
     double arm = modal_noise_arm(m);
     for (size_t k = 0; k < r->nf; k++)
         for (size_t t = 0; t < r->ninp; t++) {
             double big[4] = {0, 0, 0, 0}, scale[4];
             for (size_t o = 0; o < r->nout; o++)
-                big[unit_group(m, r, o)] = fmax(big[unit_group(m, r, o)], cabs(computed(r, k, o, t)));
+                big[unit_group(m, r, o)] = fmax(big[unit_group(m, r, o)],
+                                                r->mag[(k * r->nout + o) * r->ninp + t]);
             for (size_t b = 0; b < r->nref; b++) {
                 size_t col = r->ref[b];
                 int g = r->rows[col].rotational;
@@ -312,7 +321,7 @@ static int noise_floor(const modal_model *m, frf_result *r, cli_notes *nt)
             scale[2] = big[2];
             scale[3] = big[3];
             for (size_t o = 0; o < r->nout; o++) {
-                double a = cabs(computed(r, k, o, t));
+                double a = r->mag[(k * r->nout + o) * r->ninp + t];
                 unsigned char *z = &r->zero[(k * r->nout + o) * r->ninp + t];
                 *z = (unsigned char)modal_noise_below(a, scale[unit_group(m, r, o)]);
                 count[o] += *z && a != 0.0;
@@ -348,7 +357,7 @@ static int csv_units(FILE *f, const modal_model *m, const frf_result *r, int der
     return cli_units_write(f, &u) == 0 ? 0 : cli_fail(NULL, MODAL_ENOMEM);
 }
 
-static void write_csv(FILE *f, const frf_result *r)
+static int write_csv(FILE *f, const frf_result *r)
 {
     char name[MODAL_FRF_NAME_MAX + 32];
     fputs("frequency_hz", f);
@@ -359,20 +368,27 @@ static void write_csv(FILE *f, const frf_result *r)
                 fprintf(f, ",%s", name);
             }
     fputc('\n', f);
+    /* a row at a time: a stdio call per number was a fifth of the command */
+    char *line = malloc((1 + 2 * r->nout * r->ninp) * (CLI_G10_MAX + 1) + 1);
+    if (!line)
+        return cli_fail(NULL, MODAL_ENOMEM);
     for (size_t k = 0; k < r->nf; k++) {
-        cli_put_g10(f, r->f[k]);
+        char *p = line + cli_g10(line, r->f[k]);
         for (size_t o = 0; o < r->nout; o++)
             for (size_t t = 0; t < r->ninp; t++) {
-                double a = mag_of(r, k, o, t), p = phase_of(r, k, o, t);
-                fputc(',', f);
+                double a = mag_of(r, k, o, t), ph = phase_of(r, k, o, t);
+                *p++ = ',';
                 if (isfinite(a))
-                    cli_put_g10(f, a);
-                fputc(',', f);
-                if (isfinite(p))
-                    cli_put_g10(f, p);
+                    p += cli_g10(p, a);
+                *p++ = ',';
+                if (isfinite(ph))
+                    p += cli_g10(p, ph);
             }
-        fputc('\n', f);
+        *p++ = '\n';
+        fwrite(line, 1, (size_t)(p - line), f);
     }
+    free(line);
+    return 0;
 }
 
 /* The same columns as an aligned table, the units under the names. */
@@ -573,7 +589,7 @@ int cmd_frf(int argc, char **argv)
         } else if (!cli_opts_given(&c.opts, CLI_OPT_FORMAT) || c.opts.format == CLI_CSV) {
             if ((rc = csv_units(out.f, m, &r, o.deriv)) == 0) {
                 cli_notes_csv(out.f, &notes);
-                write_csv(out.f, &r);
+                rc = write_csv(out.f, &r);
             }
         } else if ((rc = write_text(out.f, m, &r, o.deriv)) == 0) {
             cli_notes_text(out.f, &notes);

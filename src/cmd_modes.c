@@ -265,7 +265,7 @@ int cmd_modes(int argc, char **argv)
     cli_notes notes = {0};
     int rc = cli_parse(&c, argc, argv, cmd_modes_usage, NULL, modes_option, &o);
     if (rc == 0)
-        rc = cli_build(&c, &m, &md);
+        rc = cli_build_modes(&c, &m, &md, CLI_MODES_REPORT);
     if (rc == 0) {
         energy_noise(md, &notes);
         rc = cli_output_open(&out, c.opts.output);

@@ -205,7 +205,7 @@ int cmd_shapes(int argc, char **argv)
     cli_notes notes = {0};
     int rc = cli_parse(&c, argc, argv, cmd_shapes_usage, NULL, shapes_option, &o);
     if (rc == 0)
-        rc = cli_build(&c, &m, &md);
+        rc = cli_build_modes(&c, &m, &md, CLI_MODES_UNDAMPED);
     if (rc == 0)
         rc = pick_modes(&o, md->n, &list, &nk);
     if (rc != 0)

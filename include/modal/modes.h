@@ -66,6 +66,11 @@ typedef struct modal_modes {
 modal_modes *modal_modes_create(const modal_model *m, modal_error *err);
 void modal_modes_destroy(modal_modes *md); /* NULL is a no-op */
 
+/* Everything above but V^-1 (Vinv is NULL): for reporting the modes, not for
+ * responses formed from them (modal_frf_modal needs Vinv).  The complex
+ * inverse is about a sixth of the damped modes' cost. */
+modal_modes *modal_modes_create_no_inverse(const modal_model *m, modal_error *err);
+
 /* Undamped modes only (no state matrix): cheaper, for sweeps.  Fields of the
  * damped part are NULL / 0. */
 modal_modes *modal_modes_create_undamped(const modal_model *m, modal_error *err);

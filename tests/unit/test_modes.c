@@ -253,6 +253,38 @@ static void test_damped_decomposition(void **state)
     modal_model_destroy(m);
 }
 
+/* Without the inverse every reported field is bit for bit the full
+ * decomposition's (the same dgeev call) and Vinv is NULL. */
+static void test_no_inverse_same_modes(void **state)
+{
+    (void)state;
+    modal_model *m = test_model(NULL);
+    modal_modes *full = modes_of(m);
+    modal_error err;
+    modal_error_clear(&err);
+    modal_modes *md = modal_modes_create_no_inverse(m, &err);
+    assert_non_null(md);
+    size_t n = m->n, ns = full->ns;
+    assert_int_equal(md->ns, ns);
+    assert_null(md->Vinv);
+    assert_non_null(full->Vinv);
+    assert_int_equal(md->nrigid, full->nrigid);
+    assert_memory_equal(md->lambda, full->lambda, ns * sizeof *md->lambda);
+    assert_memory_equal(md->V, full->V, ns * ns * sizeof *md->V);
+    assert_memory_equal(md->match, full->match, ns * sizeof *md->match);
+    assert_memory_equal(md->f_hz, full->f_hz, n * sizeof *md->f_hz);
+    assert_memory_equal(md->group, full->group, n * sizeof *md->group);
+    assert_memory_equal(md->overdamped, full->overdamped, n * sizeof *md->overdamped);
+    for (size_t k = 0; k < n; k++) { /* NaN where rigid or overdamped: compare the bits */
+        assert_memory_equal(&md->f_damped_hz[k], &full->f_damped_hz[k], sizeof(double));
+        assert_memory_equal(&md->zeta[k], &full->zeta[k], sizeof(double));
+        assert_memory_equal(&md->wn_hz[k], &full->wn_hz[k], sizeof(double));
+    }
+    modal_modes_destroy(md);
+    modal_modes_destroy(full);
+    modal_model_destroy(m);
+}
+
 /* wn_hz is |lambda|/2pi of the eigenvalues matched to the mode (the
  * geometric mean of the two for an overdamped mode), and the three
  * frequencies agree: f_d = wn sqrt(1 - zeta^2). */
@@ -312,6 +344,7 @@ int main(void)
         cmocka_unit_test(test_energy_shares),
         cmocka_unit_test(test_energy_basis_invariance),
         cmocka_unit_test(test_damped_decomposition),
+        cmocka_unit_test(test_no_inverse_same_modes),
         cmocka_unit_test(test_natural_frequency_of_damped_modes),
         cmocka_unit_test(test_rigid_body_modes),
     };
