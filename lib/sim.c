@@ -306,14 +306,18 @@ fail:
     return NULL;
 }
 
-/* Rows x, v, a of output i (DOF q) in C (ny x nx, column-major) over
- * [z; u; u'; r]. */
-static void output_rows(const modal_sim *s, double *C, size_t ny, size_t nout, size_t i,
-                        size_t q)
+/* No row (a watched output's v and a). */
+#define NO_ROW ((size_t)-1)
+
+/* Rows rx, rv, ra (x, v, a; rv and ra may be NO_ROW) of DOF q in C (ny x nx,
+ * column-major) over [z; u; u'; r]. */
+static void output_rows(const modal_sim *s, double *C, size_t ny, size_t rx, size_t rv,
+                        size_t ra, size_t q)
 {
     size_t n = s->n, ns = s->ns;
-    size_t rx = i, rv = nout + i, ra = 2 * nout + i;
     C[q * ny + rx] = 1.0;                   /* x = q */
+    if (rv == NO_ROW)
+        return;
     C[(n + q) * ny + rv] = 1.0;             /* v = w + P u */
     for (size_t j = 0; j < ns; j++)         /* a = A_lower z + B_w u + P u' */
         C[j * ny + ra] = s->A[j * ns + n + q];
@@ -358,14 +362,14 @@ static int unit_row(const modal_output *y)
     return y->nterm == 1 && y->cq[0] == 1.0 && y->cv[0] == 0.0 && y->road < 0;
 }
 
-/* Rows x, v, a of output row y as output i: x its value; v and a its
- * derivatives unless it has velocity or road terms (a force), which would
- * need u''. */
-static void combined_rows(const modal_sim *s, double *C, size_t ny, size_t nout, size_t i,
-                          const modal_output *y)
+/* Rows rx, rv, ra of output row y: x its value; v and a its derivatives
+ * unless it has velocity or road terms (a force), which would need u'', or
+ * they are NO_ROW. */
+static void combined_rows(const modal_sim *s, double *C, size_t ny, size_t rx, size_t rv,
+                          size_t ra, const modal_output *y)
 {
-    size_t ns = s->ns, rx = i, rv = nout + i, ra = 2 * nout + i;
-    int derivs = y->road < 0;
+    size_t ns = s->ns;
+    int derivs = y->road < 0 && rv != NO_ROW;
     for (int t = 0; t < y->nterm; t++) {
         size_t q = (size_t)y->term_dof[t];
         derivs &= y->cv[t] == 0.0;
@@ -383,12 +387,14 @@ static void combined_rows(const modal_sim *s, double *C, size_t ny, size_t nout,
     }
 }
 
-/* The output matrix for DOFs (dof) or rows (rows, if not NULL). */
+/* The output matrix for DOFs (dof) or rows (rows, if not NULL), the last
+ * nwatch of them watched. */
 static int set_rows(modal_sim *s, const int *dof, const modal_output *rows, size_t nout,
-                    modal_error *err)
+                    size_t nwatch, modal_error *err)
 {
-    if (nout == 0)
-        return modal_error_set(err, MODAL_EINPUT, "sim: no outputs");
+    if (nout == 0 || nwatch >= nout)
+        return modal_error_set(err, MODAL_EINPUT, nout == 0 ? "sim: no outputs"
+                                                            : "sim: every output watched");
     for (size_t i = 0; i < nout; i++) {
         if (rows) {
             int st = modal_output_check(&rows[i], s->n, err);
@@ -398,20 +404,21 @@ static int set_rows(modal_sim *s, const int *dof, const modal_output *rows, size
             return modal_error_set(err, MODAL_EINPUT, "sim: output DOF %d out of range", dof[i]);
         }
     }
-    size_t nx = s->ns + 2 * NR + s->mnl, ny = 3 * nout;
+    size_t nx = s->ns + 2 * NR + s->mnl, nsum = nout - nwatch, ny = nout + 2 * nsum;
     double *C = calloc(ny * nx, sizeof(double));
     double *Y = malloc(ny * BLOCK * sizeof(double));
     unsigned char *force = calloc(nout, 1);
     if (!C || !Y || !force)
         goto nomem;
-    for (size_t i = 0; i < nout; i++) {
+    for (size_t i = 0; i < nout; i++) { /* the layout of sim_row */
+        size_t rv = i < nsum ? nout + i : NO_ROW, ra = i < nsum ? nout + nsum + i : NO_ROW;
         force[i] = rows && rows[i].kind == MODAL_OUTPUT_FORCE;
         if (!rows)
-            output_rows(s, C, ny, nout, i, (size_t)dof[i]);
+            output_rows(s, C, ny, i, rv, ra, (size_t)dof[i]);
         else if (unit_row(&rows[i])) /* a DOF: the same bits as by index */
-            output_rows(s, C, ny, nout, i, (size_t)rows[i].term_dof[0]);
+            output_rows(s, C, ny, i, rv, ra, (size_t)rows[i].term_dof[0]);
         else
-            combined_rows(s, C, ny, nout, i, &rows[i]);
+            combined_rows(s, C, ny, i, rv, ra, &rows[i]);
     }
     if (s->prop == MODAL_PROP_MODAL && modal_sim_modal_outputs(s, C, ny) != MODAL_OK)
         goto nomem;
@@ -420,6 +427,7 @@ static int set_rows(modal_sim *s, const int *dof, const modal_output *rows, size
     s->Yb = Y;
     s->out_force = force;
     s->nout = nout;
+    s->nwatch = nwatch;
     return MODAL_OK;
 nomem:
     free(C); free(Y); free(force);
@@ -430,7 +438,7 @@ int modal_sim_set_outputs(modal_sim *s, const int *dof, size_t nout, modal_error
 {
     if (!dof && nout > 0)
         return modal_error_set(err, MODAL_EINPUT, "sim: no outputs");
-    return set_rows(s, dof, NULL, nout, err);
+    return set_rows(s, dof, NULL, nout, 0, err);
 }
 
 int modal_sim_set_output_rows(modal_sim *s, const modal_output *rows, size_t nout,
@@ -438,7 +446,15 @@ int modal_sim_set_output_rows(modal_sim *s, const modal_output *rows, size_t nou
 {
     if (!rows && nout > 0)
         return modal_error_set(err, MODAL_EINPUT, "sim: no outputs");
-    return set_rows(s, NULL, rows, nout, err);
+    return set_rows(s, NULL, rows, nout, 0, err);
+}
+
+int modal_sim_set_output_rows_watched(modal_sim *s, const modal_output *rows, size_t nout,
+                                      size_t nwatch, modal_error *err)
+{
+    if (!rows && nout > 0)
+        return modal_error_set(err, MODAL_EINPUT, "sim: no outputs");
+    return set_rows(s, NULL, rows, nout, nwatch, err);
 }
 
 int modal_sim_state_space(const modal_sim *s, const int *dof, size_t nout, double *A,
@@ -454,7 +470,7 @@ int modal_sim_state_space(const modal_sim *s, const int *dof, size_t nout, doubl
     if (!R)
         return modal_error_set(err, MODAL_ENOMEM, "sim: out of memory");
     for (size_t i = 0; i < nout; i++)
-        output_rows(s, R, ny, nout, i, (size_t)dof[i]);
+        output_rows(s, R, ny, i, nout + i, 2 * nout + i, (size_t)dof[i]);
     memcpy(A, s->A, ns * ns * sizeof(double));
     memcpy(B, s->B, ns * NR * sizeof(double));
     /* rows x of all outputs, v of all, a of all -> x, v, a of each output */

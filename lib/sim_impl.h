@@ -45,6 +45,7 @@ typedef struct sim_stepper sim_stepper;
 struct modal_sim {
     modal_sim_opts opts;
     size_t n, ns, nsamp, nout;
+    size_t nwatch;              /* the last nwatch outputs: x alone, no summaries */
     double dt;
     int hold, prop;
     modal_sim_input in;         /* speed, delays and tracks of the tyres */
@@ -52,7 +53,8 @@ struct modal_sim {
     double *A, *B, *P;          /* state matrices (ns x ns, ns x NR, n x NR) */
     double *F;                  /* [Phi, G1 - G2/h, G2/h] for h = dt, ns x (ns + 2 NR) */
     double *Phi_h, *G1_h, *G2_h;/* scratch for split steps */
-    double *Cout;               /* 3 nout x (ns + 2 NR + mnl): [z; u; u'; r] -> [x; v; a] */
+    double *Cout;               /* sim_ny x (ns + 2 NR + mnl): [z; u; u'; r] -> [x; v; a],
+                                   rows as sim_row */
     unsigned char *out_force;   /* nout: 1 for a force output (not in the nonlinear report) */
     double *Xb, *Yb, *tb;       /* output blocks; Xb holds (ns + 2 NR + mnl) x BLOCK */
     double *z, *zin, *zout;
@@ -77,6 +79,17 @@ struct modal_sim {
     double *rn, *rE, *zE, *zT, *zl, *ux, *z1, *zh; /* scratch */
     modal_sim_nl_report rep;
 };
+
+/* The output matrix's rows: x of all nout outputs, then v and a of the
+ * first sim_nsum (the summarized ones; the watched outputs after them have
+ * x alone).  The sample callback gets x (nout values: the watched after the
+ * rest), v and a (sim_nsum values). */
+static inline size_t sim_nsum(const modal_sim *s) { return s->nout - s->nwatch; }
+static inline size_t sim_ny(const modal_sim *s) { return s->nout + 2 * sim_nsum(s); }
+static inline size_t sim_row(const modal_sim *s, int k, size_t i)
+{
+    return k == 0 ? i : s->nout + (size_t)(k - 1) * sim_nsum(s) + i;
+}
 
 /* ---- the steppers ---- */
 
@@ -142,9 +155,9 @@ int modal_sim_nl_init(modal_sim *s, const modal_model *m, modal_error *err);
 /* ---- sim_summary.c: peaks, final values, settling ---- */
 
 void modal_sim_summary_reset(modal_sim_channel_summary *sum, size_t nout);
-/* Peaks and final values of the sample y = [x; v; a] (no outputs) at t. */
-void modal_sim_summary_update(modal_sim_channel_summary *sum, const double *y, size_t no,
-                              double t);
+/* Peaks and final values of the sample x, v, a (no outputs each) at t. */
+void modal_sim_summary_update(modal_sim_channel_summary *sum, const double *x, const double *v,
+                              const double *a, size_t no, double t);
 
 /* The range of x of every output over consecutive spans of samples, in at
  * most XR_CAP spans (pairs are merged, doubling the span, when full): after

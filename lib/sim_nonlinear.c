@@ -291,14 +291,14 @@ static int nl_step(modal_sim *s, const modal_road *road, double t, double *z, in
  * the road input is the same in both runs.  Forces are left out. */
 static void nl_compare(modal_sim *s, double t, const double *z, const double *r)
 {
-    size_t ns = s->ns, no = s->nout, ny = 3 * no;
+    size_t ns = s->ns, no = sim_nsum(s), ny = sim_ny(s);
     const double *C = s->Cout;
-    for (size_t i = 0; i < no; i++) {
+    for (size_t i = 0; i < no; i++) { /* the watched outputs are not reported */
         if (s->out_force[i]) /* another unit: the report compares motions */
             continue;
         double d[3];
         for (int k = 0; k < 3; k++) {
-            size_t row = (size_t)k * no + i;
+            size_t row = sim_row(s, k, i);
             double x = 0.0;
             for (size_t j = 0; j < ns; j++)
                 x += C[j * ny + row] * (z[j] - s->zl[j]);

@@ -24,7 +24,8 @@ static int flush(modal_sim *s, size_t nb, run_ctx *rc)
 {
     if (nb == 0)
         return 0;
-    size_t nx = s->ns + 2 * NR + s->mnl, ny = 3 * s->nout, no = s->nout;
+    size_t nx = s->ns + 2 * NR + s->mnl, ny = sim_ny(s), no = sim_nsum(s);
+    size_t v0 = sim_row(s, 1, 0), a0 = sim_row(s, 2, 0);
     /* the settling pass looks at x alone: its v and a rows are not formed */
     size_t rows = rc->band && !rc->fn ? no : ny;
     cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)rows, (int)nb, (int)nx, 1.0,
@@ -33,7 +34,7 @@ static int flush(modal_sim *s, size_t nb, run_ctx *rc)
         const double *y = s->Yb + j * ny;
         double t = s->tb[j];
         if (rc->sum && !rc->band) {
-            modal_sim_summary_update(rc->sum, y, no, t);
+            modal_sim_summary_update(rc->sum, y, y + v0, y + a0, no, t);
             if (rc->xr)
                 modal_sim_xranges_add(rc->xr, y);
         } else if (rc->band) {
@@ -42,7 +43,7 @@ static int flush(modal_sim *s, size_t nb, run_ctx *rc)
                     rc->sum[i].settling_time = t;
         }
         if (rc->fn) {
-            int r = rc->fn(rc->ctx, rc->k0 + j, t, y, y + no, y + 2 * no, no);
+            int r = rc->fn(rc->ctx, rc->k0 + j, t, y, y + v0, y + a0, no);
             if (r != 0)
                 return r;
         }
@@ -91,10 +92,10 @@ static int run_pass(modal_sim *s, const modal_road *road, run_ctx *rc, modal_err
 static int settle_pass(modal_sim *s, const modal_road *road, modal_sim_channel_summary *sum,
                        const modal_sim_xranges *xr, modal_error *err)
 {
-    double *band = malloc(s->nout * sizeof(double));
+    double *band = malloc(sim_nsum(s) * sizeof(double));
     if (!band)
         return modal_error_set(err, MODAL_ENOMEM, "sim: out of memory");
-    modal_sim_settle_band(sum, s->nout, band);
+    modal_sim_settle_band(sum, sim_nsum(s), band);
     run_ctx rc2 = {NULL, NULL, sum, band, NULL, modal_sim_xranges_extent(xr, sum, band), 0};
     int st = rc2.nlim > 0 ? run_pass(s, road, &rc2, err) : MODAL_OK;
     free(band);
@@ -107,10 +108,10 @@ int modal_sim_run(modal_sim *s, const modal_road *road, modal_sim_sample_fn fn, 
     if (!s || !road)
         return modal_error_set(err, MODAL_EINPUT, "sim: no road");
     if (sum)
-        modal_sim_summary_reset(sum, s->nout);
+        modal_sim_summary_reset(sum, sim_nsum(s));
     settling = settling && sum;
     modal_sim_xranges xr = {0};
-    if (settling && modal_sim_xranges_init(&xr, s->nout, s->nsamp) != MODAL_OK)
+    if (settling && modal_sim_xranges_init(&xr, sim_nsum(s), s->nsamp) != MODAL_OK)
         return modal_error_set(err, MODAL_ENOMEM, "sim: out of memory");
     run_ctx rc = {fn, ctx, sum, NULL, settling ? &xr : NULL, s->nsamp, 0};
     int st = run_pass(s, road, &rc, err);

@@ -19,17 +19,18 @@ void modal_sim_summary_reset(modal_sim_channel_summary *sum, size_t nout)
     }
 }
 
-void modal_sim_summary_update(modal_sim_channel_summary *sum, const double *y, size_t no,
-                              double t)
+void modal_sim_summary_update(modal_sim_channel_summary *sum, const double *x, const double *v,
+                              const double *a, size_t no, double t)
 {
+    const double *y[3] = {x, v, a};
     for (size_t i = 0; i < no; i++)
         for (int q = 0; q < 3; q++) {
-            double a = fabs(y[q * no + i]);
-            if (a > sum[i].peak[q]) {
-                sum[i].peak[q] = a;
+            double m = fabs(y[q][i]);
+            if (m > sum[i].peak[q]) {
+                sum[i].peak[q] = m;
                 sum[i].peak_time[q] = t;
             }
-            sum[i].final[q] = y[q * no + i];
+            sum[i].final[q] = y[q][i];
         }
 }
 

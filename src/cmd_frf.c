@@ -172,6 +172,15 @@ static double complex value(const frf_result *r, size_t k, size_t o, size_t t)
     return computed(r, k, o, t);
 }
 
+/* The output that is DOF d's own response (not a ratio), or nout. */
+static size_t output_of_dof(const frf_result *r, int d)
+{
+    for (size_t o = 0; o < r->nout; o++)
+        if (!r->out[o].ratio && r->out[o].y.kind == MODAL_OUTPUT_DOF && r->out[o].y.dof == d)
+            return o;
+    return r->nout;
+}
+
 /* The responses to compute: each output's DOF, and the denominators of the
  * ratio outputs after them. */
 static int response_columns(const modal_model *m, frf_result *r)
@@ -195,7 +204,10 @@ static int response_columns(const modal_model *m, frf_result *r)
     r->nref = 0;
     for (int b = 0; b < 3; b++) { /* computed for the noise floor's scale, not written */
         int d = modal_model_dof_index(m, body[b]);
-        if (d >= 0 && modal_output_of_dof(m, d, &r->rows[r->ndof], NULL) == MODAL_OK) {
+        size_t o = d >= 0 ? output_of_dof(r, d) : r->nout;
+        if (o < r->nout) { /* an output already: its column (the standard 11 have all three) */
+            r->ref[r->nref++] = r->ia[o];
+        } else if (d >= 0 && modal_output_of_dof(m, d, &r->rows[r->ndof], NULL) == MODAL_OK) {
             r->ref[r->nref++] = r->ndof;
             r->ndof++;
         }

@@ -866,7 +866,9 @@ static int run_command(int argc, char **argv, int is_step, const char *usage)
                         "(*_stiffness_cubic all 0): the run is linear\n");
     s = modal_sim_create(m, &so, &err);
     sum = calloc(ch.ntotal, sizeof *sum);
-    if (!s || !sum || modal_sim_set_output_rows(s, ch.rows, ch.ntotal, &err) != MODAL_OK) {
+    if (!s || !sum ||
+        modal_sim_set_output_rows_watched(s, ch.rows, ch.ntotal, ch.ntotal - ch.n, &err) !=
+            MODAL_OK) {
         rc = cli_fail(&err, err.status ? err.status : MODAL_ENOMEM);
         goto cleanup;
     }

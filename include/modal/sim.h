@@ -107,7 +107,17 @@ int modal_sim_set_outputs(modal_sim *s, const int *dof, size_t nout, modal_error
  * as modal_sim_set_outputs.  MODAL_EINPUT for a bad row. */
 int modal_sim_set_output_rows(modal_sim *s, const modal_output *rows, size_t nout,
                               modal_error *err);
-size_t modal_sim_nout(const modal_sim *s);
+
+/* The same, the last nwatch rows (0 <= nwatch < nout) only watched: their
+ * value is formed, after the other outputs' x, and nothing else (no v or a,
+ * no summary, no settling time, not in the nonlinear report).  The sample
+ * function then gets x with nout values (the watched last), v and a with
+ * nout - nwatch, and nout - nwatch as its count; summaries are nout - nwatch.
+ * `modal step` watches the tyre forces for lift-off this way: their v and a
+ * were a sixth of its output rows. */
+int modal_sim_set_output_rows_watched(modal_sim *s, const modal_output *rows, size_t nout,
+                                      size_t nwatch, modal_error *err);
+size_t modal_sim_nout(const modal_sim *s); /* outputs, the watched ones included */
 
 /* The continuous-time linear model the run integrates, for other tools
  * (MATLAB/Octave ss and lsim, scipy.signal.StateSpace):
@@ -132,7 +142,7 @@ size_t modal_sim_nsamples(const modal_sim *s);       /* round(T/dt) + 1 */
 int modal_sim_propagator(const modal_sim *s);        /* DENSE or MODAL in use */
 
 /* Run from rest (z = 0) over `road`.  fn may be NULL (summary only); sum may
- * be NULL or an array of nout summaries.  With settling = 1 (and sum) the
+ * be NULL or an array of nout summaries (nout - nwatch with watched rows).  With settling = 1 (and sum) the
  * settling times against the final value and peak are found by running
  * again (the run is deterministic; fn is called in the first pass only) up
  * to the end of the last stretch of samples whose x range, recorded in the

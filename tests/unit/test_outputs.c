@@ -330,6 +330,92 @@ static void test_dof_rows_same_bits(void **st)
 
 /* ---- names, compression, static loads ------------------------------------------ */
 
+/* Watched rows: the run with the last rows watched gives the same x, v, a
+ * of the other rows and the same x of the watched ones, sample by sample, as
+ * the run with every row in full (to rounding: the output product has fewer
+ * rows), the same summaries and settling times of the others, and rejects
+ * watching every row. */
+typedef struct watch_rec {
+    size_t nsamp, nx, nva;
+    double *x, *va; /* nsamp x nx, nsamp x 2 nva */
+} watch_rec;
+
+static int record_sample(void *ctx, size_t k, double t, const double *x, const double *v,
+                         const double *a, size_t nout)
+{
+    (void)t;
+    watch_rec *w = ctx;
+    if (k >= w->nsamp || nout != w->nva)
+        return 1;
+    memcpy(w->x + k * w->nx, x, w->nx * sizeof *x);
+    memcpy(w->va + k * 2 * w->nva, v, w->nva * sizeof *v);
+    memcpy(w->va + k * 2 * w->nva + w->nva, a, w->nva * sizeof *a);
+    return 0;
+}
+
+static void test_watched_rows(void **st)
+{
+    (void)st;
+    modal_model *m = test_model(NULL);
+    modal_error err;
+    modal_output rows[7];
+    size_t nr = 0;
+    static const char *const dofs[] = {"seat2", "head2", "pitch"};
+    for (int i = 0; i < 3; i++)
+        if (modal_output_of_dof(m, modal_model_output_index(m, dofs[i]), &rows[nr++], &err))
+            fail_msg("%s: %s", dofs[i], err.msg);
+    static const int fam[4] = {MODAL_OUT_SEAT_TRAVEL, MODAL_OUT_TYRE_FORCE, /* watched: */
+                               MODAL_OUT_TYRE_FORCE, MODAL_OUT_FLOOR};
+    static const int inst[4] = {2, 1, 3, 2};
+    for (int i = 0; i < 4; i++)
+        if (modal_output_named(m, fam[i], inst[i], &rows[nr++], &err) != MODAL_OK)
+            fail_msg("%s", err.msg);
+    size_t nw = 3, nu = nr - nw;
+    modal_sim_opts so;
+    modal_sim_opts_default(&so);
+    so.duration = 3.0;
+    modal_road *road = modal_road_create_step(0.1, 0.0, so.speed);
+    modal_sim *full = modal_sim_create(m, &so, &err), *part = modal_sim_create(m, &so, &err);
+    assert_non_null(full);
+    assert_non_null(part);
+    if (modal_sim_set_output_rows(full, rows, nr, &err) != MODAL_OK)
+        fail_msg("%s", err.msg);
+    assert_int_equal(modal_sim_set_output_rows_watched(part, rows, nr, nr, &err), MODAL_EINPUT);
+    assert_int_equal(modal_sim_set_output_rows_watched(part, rows, nr, nw, &err), MODAL_OK);
+    assert_int_equal(modal_sim_nout(part), nr);
+    size_t ns = modal_sim_nsamples(full);
+    watch_rec a = {ns, nr, nr, malloc(ns * nr * sizeof(double)), malloc(ns * 2 * nr * sizeof(double))};
+    watch_rec b = {ns, nr, nu, malloc(ns * nr * sizeof(double)), malloc(ns * 2 * nu * sizeof(double))};
+    modal_sim_channel_summary sa[7], sb[7];
+    assert_int_equal(modal_sim_run(full, road, record_sample, &a, sa, 1, &err), MODAL_OK);
+    assert_int_equal(modal_sim_run(part, road, record_sample, &b, sb, 1, &err), MODAL_OK);
+    for (size_t k = 0; k < ns; k++) {
+        for (size_t i = 0; i < nr; i++) {
+            double xa = a.x[k * nr + i], xb = b.x[k * nr + i];
+            if (!(fabs(xa - xb) <= 1e-12 * (1.0 + fabs(sa[i].peak[0]))))
+                fail_msg("sample %zu row %zu: x %.17g against %.17g", k, i, xb, xa);
+        }
+        for (size_t i = 0; i < nu; i++)
+            for (int q = 0; q < 2; q++) {
+                double va = a.va[k * 2 * nr + q * nr + i], vb = b.va[k * 2 * nu + q * nu + i];
+                if (!(fabs(va - vb) <= 1e-12 * (1.0 + fabs(sa[i].peak[1 + q]))))
+                    fail_msg("sample %zu row %zu: %c %.17g against %.17g", k, i, "va"[q], vb, va);
+            }
+    }
+    for (size_t i = 0; i < nu; i++) {
+        for (int q = 0; q < 3; q++) {
+            assert_rel(sb[i].peak[q], sa[i].peak[q], 1e-12);
+            assert_close(sb[i].peak_time[q], sa[i].peak_time[q], 0.0);
+        }
+        assert_close(sb[i].settling_time, sa[i].settling_time, 0.0);
+    }
+    free(a.x); free(a.va); free(b.x); free(b.va);
+    modal_sim_destroy(full);
+    modal_sim_destroy(part);
+    modal_road_destroy(road);
+    modal_model_destroy(m);
+}
+
 static void test_names(void **st)
 {
     (void)st;
@@ -413,6 +499,7 @@ int main(void)
         cmocka_unit_test(test_chain_time_domain),
         cmocka_unit_test(test_paper_modal_equals_direct),
         cmocka_unit_test(test_dof_rows_same_bits),
+        cmocka_unit_test(test_watched_rows),
         cmocka_unit_test(test_names),
         cmocka_unit_test(test_compression_and_loads),
     };
