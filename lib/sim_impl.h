@@ -106,6 +106,10 @@ struct sim_stepper {
      * coordinates (NULL: z is the state). */
     void (*plain)(modal_sim *s, double *z, const double *up, const double *um);
     void (*transform)(modal_sim *s, double *z, int to_state);
+    /* 1 if a pass can resume at a sample from its z and s->lc alone (the
+     * linear steppers): the settling pass then reruns only the spans it
+     * needs, from points the first pass kept (sim_run.c). */
+    int resumable;
 };
 
 extern const sim_stepper modal_sim_stepper_dense;     /* sim_linear.c */
@@ -178,5 +182,9 @@ void modal_sim_settle_band(const modal_sim_channel_summary *sum, size_t no, doub
 /* Samples [0, k) hold every |x - final| > band: k. */
 size_t modal_sim_xranges_extent(const modal_sim_xranges *xr,
                                 const modal_sim_channel_summary *sum, const double *band);
+/* The same for output i alone: the end of the last span with an x beyond its
+ * band (0 if none); its span begins xr->span samples earlier (or at 0). */
+size_t modal_sim_xranges_last(const modal_sim_xranges *xr, const modal_sim_channel_summary *sum,
+                              const double *band, size_t i);
 
 #endif

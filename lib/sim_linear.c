@@ -123,6 +123,7 @@ static int linear_advance(modal_sim *s, const modal_road *road, double t, double
 }
 
 const sim_stepper modal_sim_stepper_dense = {
-    linear_begin, linear_sample, linear_advance, modal_sim_dense_step, NULL};
+    linear_begin, linear_sample, linear_advance, modal_sim_dense_step, NULL, 1};
 const sim_stepper modal_sim_stepper_modal = {
-    linear_begin, linear_sample, linear_advance, modal_sim_modal_step, modal_sim_modal_transform};
+    linear_begin, linear_sample, linear_advance, modal_sim_modal_step, modal_sim_modal_transform,
+    1};

@@ -341,7 +341,7 @@ static int nl_advance(modal_sim *s, const modal_road *road, double t, double *z,
 }
 
 const sim_stepper modal_sim_stepper_nonlinear = {
-    nl_begin, nl_sample, nl_advance, modal_sim_dense_step, NULL};
+    nl_begin, nl_sample, nl_advance, modal_sim_dense_step, NULL, 0};
 
 int modal_sim_nl_report_get(const modal_sim *s, modal_sim_nl_report *rep)
 {

@@ -100,20 +100,32 @@ void modal_sim_settle_band(const modal_sim_channel_summary *sum, size_t no, doub
         band[i] = sum[i].peak[0] <= 1e-9 * largest ? INFINITY : 0.02 * sum[i].peak[0];
 }
 
-/* Rounding is monotonic: the largest |x - final| of a span is at its lowest
- * or highest x. */
+/* Span e holds an x of output i beyond its band.  Rounding is monotonic:
+ * the largest |x - final| of a span is at its lowest or highest x. */
+static int span_beyond(const modal_sim_xranges *xr, const modal_sim_channel_summary *sum,
+                       const double *band, size_t e, size_t i)
+{
+    double f = sum[i].final[0];
+    size_t no = xr->no;
+    return fabs(xr->lo[e * no + i] - f) > band[i] || fabs(xr->hi[e * no + i] - f) > band[i];
+}
+
+size_t modal_sim_xranges_last(const modal_sim_xranges *xr, const modal_sim_channel_summary *sum,
+                              const double *band, size_t i)
+{
+    for (size_t e = xr->len; e-- > 0;)
+        if (span_beyond(xr, sum, band, e, i))
+            return (e + 1) * xr->span < xr->nsamp ? (e + 1) * xr->span : xr->nsamp;
+    return 0;
+}
+
 size_t modal_sim_xranges_extent(const modal_sim_xranges *xr,
                                 const modal_sim_channel_summary *sum, const double *band)
 {
-    size_t k = 0, no = xr->no;
-    for (size_t i = 0; i < no; i++)
-        for (size_t e = xr->len; e-- > 0;) {
-            double f = sum[i].final[0];
-            if (fabs(xr->lo[e * no + i] - f) > band[i] || fabs(xr->hi[e * no + i] - f) > band[i]) {
-                if ((e + 1) * xr->span > k)
-                    k = (e + 1) * xr->span;
-                break;
-            }
-        }
-    return k < xr->nsamp ? k : xr->nsamp;
+    size_t k = 0;
+    for (size_t i = 0; i < xr->no; i++) {
+        size_t end = modal_sim_xranges_last(xr, sum, band, i);
+        k = end > k ? end : k;
+    }
+    return k;
 }

@@ -524,6 +524,80 @@ static void test_summary_and_errors(void **st)
     modal_model_destroy(m);
 }
 
+/* Settling times of many channels, from the resume points of the first pass
+ * (the spans of each output's last excursion run again on their own), equal
+ * the last excursion beyond 2 % of the peak found in the recorded x, for
+ * both linear propagators, runs long enough that the points thin out several
+ * times, and a lightly damped seat that settles late. */
+typedef struct xrec {
+    size_t n, no, cap;
+    double *x; /* n x no */
+} xrec;
+
+static int xrec_fn(void *ctx, size_t k, double t, const double *x, const double *v,
+                   const double *a, size_t nout)
+{
+    (void)t, (void)v, (void)a;
+    xrec *r = ctx;
+    if (k >= r->cap || nout != r->no)
+        return 1;
+    memcpy(r->x + k * nout, x, nout * sizeof *x);
+    r->n = k + 1;
+    return 0;
+}
+
+static void check_settling(const char *const *sets, int prop, double duration)
+{
+    modal_model *m = test_model(sets);
+    modal_error err;
+    modal_sim_opts so;
+    modal_sim_opts_default(&so);
+    so.duration = duration;
+    so.propagator = prop;
+    modal_sim *s = modal_sim_create(m, &so, &err);
+    if (!s)
+        fail_msg("%s", err.msg);
+    static const char *const names[] = {"body_bounce", "pitch", "seat1", "seat2", "seat3",
+                                        "seat4", "head1", "head2", "head3", "head4"};
+    enum { NO = sizeof names / sizeof names[0] };
+    int dof[NO];
+    for (size_t i = 0; i < NO; i++)
+        dof[i] = modal_model_output_index(m, names[i]);
+    assert_int_equal(modal_sim_set_outputs(s, dof, NO, &err), MODAL_OK);
+    modal_road *road = modal_road_create_step(0.3, 0.0, so.speed);
+    modal_sim_channel_summary sum[NO];
+    assert_int_equal(modal_sim_run(s, road, NULL, NULL, sum, 1, &err), MODAL_OK);
+    xrec r = {0, NO, modal_sim_nsamples(s), NULL};
+    r.x = malloc(r.cap * NO * sizeof *r.x);
+    assert_int_equal(modal_sim_run(s, road, xrec_fn, &r, NULL, 0, &err), MODAL_OK);
+    assert_int_equal(r.n, r.cap);
+    for (size_t i = 0; i < NO; i++) {
+        double last = 0.0, f = r.x[(r.n - 1) * NO + i];
+        assert_close(sum[i].final[0], f, 0.0);
+        for (size_t k = 0; k < r.n; k++)
+            if (fabs(r.x[k * NO + i] - f) > 0.02 * sum[i].peak[0])
+                last = (double)k * so.dt;
+        if (sum[i].settling_time != last)
+            fail_msg("%s: settling %.17g s, the recorded run %.17g s (%g s, propagator %d)",
+                     names[i], sum[i].settling_time, last, duration, prop);
+        assert_true(last > 0.5);
+    }
+    free(r.x);
+    modal_road_destroy(road);
+    modal_sim_destroy(s);
+    modal_model_destroy(m);
+}
+
+static void test_settling_from_resume_points(void **st)
+{
+    (void)st;
+    static const char *const soft[] = {"seat.damping=40", NULL};
+    check_settling(NULL, MODAL_PROP_MODAL, 25.0);
+    check_settling(NULL, MODAL_PROP_DENSE, 25.0);
+    check_settling(NULL, MODAL_PROP_MODAL, 200.0);
+    check_settling(soft, MODAL_PROP_MODAL, 60.0);
+}
+
 /* ---- cross-domain: random road, Welch PSD vs |H|^2 G -------------------- */
 
 /* Welch PSD (Hann, 50 % overlap, one-sided, density) of x[0..n) at fs. */
@@ -710,6 +784,7 @@ int main(void)
         cmocka_unit_test(test_propagator_accuracy_checked),
         cmocka_unit_test(test_discretize_matches_expm),
         cmocka_unit_test(test_summary_and_errors),
+        cmocka_unit_test(test_settling_from_resume_points),
         cmocka_unit_test(test_cross_domain_psd),
         cmocka_unit_test(test_cross_domain_psd_tracks),
         cmocka_unit_test(test_csv_writer),
