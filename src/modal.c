@@ -20,9 +20,13 @@ void openblas_set_num_threads(int num_threads);
  * buffers.  Blocks up to 32 MB come from the heap (not a fresh mmap each),
  * so they reuse the populated pages; with the trim threshold below, freed
  * memory stays.  2 MB: the four commands' faults went from 251/412/353/665
- * to 126/130/132/196; 4 MB saved no more time.  A kernel without
- * MADV_POPULATE_WRITE (before 5.14) refuses it and nothing changes. */
-#define PREFAULT_BYTES (2u << 20)
+ * to 126/130/132/196; 4 MB saved no more time.  1.25 MB, once OpenBLAS's
+ * buffer was on huge pages (src/link/blas_buffer.c): `modes`, `frf` and
+ * `comfort` use about that much, and the four commands took 1 ms less than
+ * with 2 MB (80 interleaved rounds) although `step` faults the rest of its
+ * CSV buffers in.  A kernel without MADV_POPULATE_WRITE (before 5.14)
+ * refuses it and nothing changes. */
+#define PREFAULT_BYTES (1280u << 10)
 
 static void prefault_heap(void)
 {
