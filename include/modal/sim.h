@@ -43,7 +43,8 @@
  * Cost (the paper's run, 25 001 samples, 78 states, 11 outputs): create
  * ~2.4 ms (dgeev + one 86 x 86 exponential), run ~7.5 ms with the modal
  * propagator (3 ms of it the 33 x 86 output dgemm), ~20 ms dense; settling
- * times add a partial second run (~1.5 ms, see modal_sim_run).
+ * times add a partial second run over a few spans of samples (~0.5 ms, see
+ * modal_sim_run).
  */
 #ifndef MODAL_SIM_H
 #define MODAL_SIM_H
@@ -142,12 +143,15 @@ size_t modal_sim_nsamples(const modal_sim *s);       /* round(T/dt) + 1 */
 int modal_sim_propagator(const modal_sim *s);        /* DENSE or MODAL in use */
 
 /* Run from rest (z = 0) over `road`.  fn may be NULL (summary only); sum may
- * be NULL or an array of nout summaries (nout - nwatch with watched rows).  With settling = 1 (and sum) the
- * settling times against the final value and peak are found by running
- * again (the run is deterministic; fn is called in the first pass only) up
- * to the end of the last stretch of samples whose x range, recorded in the
- * first pass in at most 256 stretches per output, leaves the band (for a
- * step: the first few seconds); otherwise settling_time is 0.  Reuses the
+ * be NULL or an array of nout summaries (nout - nwatch with watched rows).
+ * With settling = 1 (and sum) the settling times against the final value
+ * and peak are found by running again (the run is deterministic; fn is
+ * called in the first pass only) over the stretches of samples whose x
+ * range, recorded in the first pass in at most 256 stretches per output,
+ * holds each output's last excursion beyond the band: a linear run resumes
+ * there from one of 64 states the first pass kept (for the paper's step
+ * 1 800 samples), a nonlinear one runs from rest up to the last of them
+ * (for a step: the first few seconds); otherwise settling_time is 0.  Reuses the
  * workspaces: call it as often as wanted.  Returns MODAL_OK, a negative
  * status (MODAL_EINPUT if a nonlinear run diverges: its state overflows),
  * or fn's nonzero return value. */
