@@ -17,7 +17,8 @@ const char cmd_matrices_usage[] =
     "  --format mm    Matrix Market (default): coordinate real, symmetric for\n"
     "                 M, C, K (lower triangle), general for the others; 1-based\n"
     "                 indices in the order of the names files\n"
-    "  --format csv   dense CSV with a header row of column names; the first\n"
+    "  --format csv   dense CSV with a header row of column names (the unit of\n"
+    "                 the entries on a '# units:' line above it); the first\n"
     "                 column names the row\n"
     "  -o DIR         write every matrix (.mtx or .csv) and the names files into DIR:\n"
     "                 M, C, K, Kt, Ct and dofs.csv\n"
@@ -78,6 +79,7 @@ typedef struct matrix {
     const char *corner;            /* CSV name of the first column */
     const char *const *rownames, *const *colnames;
     const char *what;              /* Matrix Market comment */
+    const char *unit;              /* of the entries: the CSV's units line */
 } matrix;
 
 static void write_mm(FILE *f, const matrix *x)
@@ -96,6 +98,9 @@ static void write_mm(FILE *f, const matrix *x)
 
 static void write_csv(FILE *f, const matrix *x)
 {
+    cli_units u = {0};
+    cli_units_add(&u, x->unit, "%s", x->name);
+    cli_units_write(f, &u);
     fputs(x->corner, f);
     for (size_t j = 0; j < x->cols; j++)
         fprintf(f, ",%s", x->colnames[j]);
@@ -169,12 +174,20 @@ static int names_make(names *nm, const modal_model *m, const char *const *out, s
 static int model_matrix(const modal_model *m, const names *nm, const char *name, matrix *x)
 {
     static const char *const all[] = {"M", "C", "K", "Kt", "Ct"};
+    /* rows are forces (moments for pitch and roll), columns displacements
+     * (rotations) of the DOFs, or the road heights */
+    static const char *const unit[] = {
+        "kg (kg m^2 for pitch and roll)",
+        "N s/m (N m s/rad for pitch and roll rows and columns, N s/rad or N m s/m across)",
+        "N/m (N m/rad for pitch and roll rows and columns, N/rad or N m/m across)",
+        "N/m (N m/m for pitch and roll rows)", "N s/m (N m s/m for pitch and roll rows)"};
     const double *a[] = {m->M, m->C, m->K, m->Kt, m->Ct};
     for (size_t k = 0; k < 5; k++)
         if (strcmp(name, all[k]) == 0) {
             *x = (matrix){all[k], a[k], m->n, k < 3 ? m->n : MODAL_NROAD, k < 3, "dof",
                           nm->dof, k < 3 ? nm->dof : nm->road,
-                          "of the linearised model; rows/columns in the order of dofs.csv"};
+                          "of the linearised model; rows/columns in the order of dofs.csv",
+                          unit[k]};
             return 0;
         }
     return cli_usage_error("--matrix '%s': expected M, C, K, Kt or Ct", name);
@@ -360,12 +373,19 @@ static int state_space(const modal_model *m, const matrices_opts *o, const cli_o
     }
     const char *what = "of the state-space model z' = A z + B u, y = C z + D u + E u' "
                        "(states.csv, inputs.csv, outputs.csv)";
+    /* an entry's unit: its row's over its column's (states.csv, inputs.csv and
+     * outputs.csv give each), per second in the state equation */
     matrix x[5] = {
-        {"A", A, ns, ns, 0, "state", nm.state, nm.state, what},
-        {"B", B, ns, nr, 0, "state", nm.state, nm.road, what},
-        {"C", C, ny, ns, 0, "output", nm.output, nm.state, what},
-        {"D", D, ny, nr, 0, "output", nm.output, nm.road, what},
-        {"E", E, ny, nr, 0, "output", nm.output, nm.road, what}};
+        {"A", A, ns, ns, 0, "state", nm.state, nm.state, what,
+         "1/s times the row's unit over the column's (states.csv)"},
+        {"B", B, ns, nr, 0, "state", nm.state, nm.road, what,
+         "1/s times the row's unit (states.csv) over m"},
+        {"C", C, ny, ns, 0, "output", nm.output, nm.state, what,
+         "the row's unit (outputs.csv) over the column's (states.csv)"},
+        {"D", D, ny, nr, 0, "output", nm.output, nm.road, what,
+         "the row's unit (outputs.csv) over m"},
+        {"E", E, ny, nr, 0, "output", nm.output, nm.road, what,
+         "the row's unit (outputs.csv) over m/s"}};
     if (o->one) {
         size_t k = 0;
         while (k < 5 && strcmp(o->one, x[k].name) != 0)

@@ -84,7 +84,8 @@ check_ok matrices_dir matrices "$P" -o "$T/mx"
 head -1 "$T/mx/K.mtx" | grep -q '^%%MatrixMarket matrix coordinate real symmetric' && ok matrices_mm_header || notok matrices_mm_header "$(head -1 "$T/mx/K.mtx")"
 [ -f "$T/mx/Kt.mtx" ] && [ -f "$T/mx/dofs.csv" ] && ok matrices_all_files || notok matrices_all_files "$(ls "$T/mx")"
 check_ok matrices_csv matrices "$P" --format csv --matrix M
-[ "$(($(wc -l < "$T/out") - 1))" -eq 39 ] && head -1 "$T/out" | grep -q '^dof,wheel1,' && ok matrices_csv_shape || notok matrices_csv_shape "bad CSV"
+[ "$(($(wc -l < "$T/out") - 2))" -eq 39 ] && head -1 "$T/out" | grep -q '^# units: M=kg ' &&
+  sed -n 2p "$T/out" | grep -q '^dof,wheel1,' && ok matrices_csv_shape || notok matrices_csv_shape "bad CSV"
 check_fails matrices_bad_name 2 "expected M, C, K, Kt or Ct" matrices "$P" --matrix Q
 check_fails matrices_needs_output 2 "give -o DIR" matrices "$P"
 

@@ -53,7 +53,8 @@ if check_ok ss_wheel matrices "$P" --state-space --outputs wheel2,head1 -o "$T/s
 fi
 # CSV and one matrix on stdout
 if check_ok ss_csv matrices "$P" --state-space --format csv --matrix D --outputs body_bounce,pitch; then
-  head -1 "$T/out" | grep -qx 'output,road1,road2,road3,road4' && [ "$(wc -l < "$T/out")" -eq 7 ] &&
+  head -1 "$T/out" | grep -qx '# units: D=the row.s unit (outputs.csv) over m' &&
+    sed -n 2p "$T/out" | grep -qx 'output,road1,road2,road3,road4' && [ "$(wc -l < "$T/out")" -eq 8 ] &&
     grep -q '^body_bounce_a,' "$T/out" && ok ss_csv_named || notok ss_csv_named "$(cat "$T/out")"
 fi
 check_fails ss_bad_matrix 2 "--matrix 'K': expected A, B, C, D or E with --state-space" matrices "$P" --state-space --matrix K
