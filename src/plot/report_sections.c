@@ -404,6 +404,14 @@ static int run_table(doc *d, report_ctx *r)
     return 0;
 }
 
+/* A note of `modal step`/`run` (values it wrote as 0) about what the table
+ * shows: a road's table gives the time-domain comfort (the note `modal run`
+ * words "comfort a_w, MTVV and VDV of ..."), a step's the peaks and finals. */
+static int run_note_shown(const char *note, int run_road)
+{
+    return (strstr(note, ": comfort a_w") != NULL) == run_road;
+}
+
 static int details_run(doc *d, report_ctx *r)
 {
     char title[512];
@@ -415,7 +423,8 @@ static int details_run(doc *d, report_ctx *r)
     else
         step_table(d, &r->run);
     for (size_t k = 0; k < r->run.nnotes; k++) /* the tool's: values it wrote as 0 */
-        cli_notes_add(&r->notes, "%s table: %s", title, r->run.notes[k]);
+        if (run_note_shown(r->run.notes[k], r->job.run_road != NULL))
+            cli_notes_add(&r->notes, "%s table: %s", title, r->run.notes[k]);
     static const char *const files[] = {"step.csv", "road.csv", "step_summary.json"};
     doc_files(d, files, 3);
     return rc;

@@ -93,7 +93,8 @@ if check_ok report_paper report "$DATA/params.ini" --duration 2 --speeds 10:30:3
     notok report_noise_floor "$(grep -Eo '[^ ]*[0-9]e-(0?9|[1-9][0-9])' "$R/report.md" | head -3)"
   elif csv_data "$R/ride.csv" | grep -q '^aw_rx,seat1,0,' && grep -q '^# note: written as 0 at the noise floor.*roll' "$R/ride.csv" &&
        grep -Eq '^\| aw\\_rx at seat \| rad/s\^2 \| 0 \| 0 \| 0 \| 0 \|$' "$R/report.md" &&
-       grep -q '^Ride table: written as 0 at the noise floor' "$R/report.md"; then
+       grep -q '^Ride table: written as 0 at the noise floor' "$R/report.md" &&
+       grep -q '^Step run table: written as 0 at the noise floor.*peak x of roll' "$R/report.md"; then
     ok report_noise_floor
   else notok report_noise_floor "aw_rx of ride.csv not shown as 0 with its note: $(grep 'aw\\_rx' "$R/report.md")"; fi
   # the content: parameters, modes, ISO labels for every seat and head, step peaks
@@ -299,6 +300,10 @@ print("| seat2 | %.4g | %.4g | %.4g | %.4g | %.4g | %.4g | m/s^2 |" % tuple(c[k]
     ok report_run_road_no_noise
   echo "$sec" | grep -qx '| roll | 0 | 0 | 0 | — | — | — | rad/s^2 |' &&
     ok report_run_road_noise || notok report_run_road_noise "$(echo "$sec" | grep '^| roll')"
+  # its notes are about the comfort the table shows, not about peaks it does not show
+  grep -q '^Run over iso8608:class=C table: written as 0 .*comfort a\\_w, MTVV and VDV of roll' "$T/rr/report.md" &&
+    ! grep -q '^Run over iso8608:class=C table: .*peak' "$T/rr/report.md" &&
+    ok report_run_road_notes || notok report_run_road_notes "$(grep '^Run over' "$T/rr/report.md")"
 fi
 
 # --vary and --run-road are checked before anything is written
