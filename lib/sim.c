@@ -444,9 +444,7 @@ int modal_sim_set_outputs(modal_sim *s, const int *dof, size_t nout, modal_error
 int modal_sim_set_output_rows(modal_sim *s, const modal_output *rows, size_t nout,
                               modal_error *err)
 {
-    if (!rows && nout > 0)
-        return modal_error_set(err, MODAL_EINPUT, "sim: no outputs");
-    return set_rows(s, NULL, rows, nout, 0, err);
+    return modal_sim_set_output_rows_watched(s, rows, nout, 0, err);
 }
 
 int modal_sim_set_output_rows_watched(modal_sim *s, const modal_output *rows, size_t nout,

@@ -368,7 +368,8 @@ static void put_row(double *row, size_t ncol, double t, const double *x, const d
         memcpy(tmp + 1, x, nout * sizeof *tmp);
         memcpy(tmp + 1 + nout, v, nout * sizeof *tmp);
         memcpy(tmp + 1 + 2 * nout, a, nout * sizeof *tmp);
-        tmp[ncol - 1] = ncol > 1 + 3 * nout ? 0.0 : tmp[ncol - 1]; /* the pad */
+        if (ncol > 1 + 3 * nout)
+            tmp[ncol - 1] = 0.0; /* the pad to an even stride */
         for (size_t i = 0; i < ncol; i += 2)
             _mm_stream_pd(row + i, _mm_loadu_pd(tmp + i));
         return;

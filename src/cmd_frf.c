@@ -154,6 +154,12 @@ static void result_free(frf_result *r)
     free(r->phase);
 }
 
+/* Index of output o at frequency k, input t in zero, mag and phase. */
+static size_t at(const frf_result *r, size_t k, size_t o, size_t t)
+{
+    return (k * r->nout + o) * r->ninp + t;
+}
+
 /* Output o at frequency k, input t: a response, or the ratio of two. */
 static double complex computed(const frf_result *r, size_t k, size_t o, size_t t)
 {
@@ -167,7 +173,7 @@ static double complex computed(const frf_result *r, size_t k, size_t o, size_t t
 /* What is written: the computed value, or 0 at the noise floor. */
 static double complex value(const frf_result *r, size_t k, size_t o, size_t t)
 {
-    if (r->zero && r->zero[(k * r->nout + o) * r->ninp + t])
+    if (r->zero && r->zero[at(r, k, o, t)])
         return 0.0;
     return computed(r, k, o, t);
 }
@@ -223,7 +229,7 @@ static double phase_deg(double complex h)
 /* The magnitude written: |H|, or 20 log10 |H| with --db (NaN for 0). */
 static double mag_of(const frf_result *r, size_t k, size_t o, size_t t)
 {
-    size_t i = (k * r->nout + o) * r->ninp + t;
+    size_t i = at(r, k, o, t);
     double a = r->zero[i] ? 0.0 : r->mag[i];
     return !r->db ? a : (a > 0.0 ? 20.0 * log10(a) : NAN);
 }
@@ -232,7 +238,7 @@ static double mag_of(const frf_result *r, size_t k, size_t o, size_t t)
 static double phase_of(const frf_result *r, size_t k, size_t o, size_t t)
 {
     if (r->phase)
-        return r->phase[(k * r->nout + o) * r->ninp + t];
+        return r->phase[at(r, k, o, t)];
     return phase_deg(value(r, k, o, t));
 }
 
@@ -249,7 +255,7 @@ static int unwrap_phases(frf_result *r)
                 double p = phase_deg(value(r, k, o, t));
                 if (k > 0 && isfinite(p) && isfinite(prev))
                     p -= 360.0 * round((p - prev) / 360.0);
-                r->phase[(k * r->nout + o) * r->ninp + t] = p;
+                r->phase[at(r, k, o, t)] = p;
                 if (isfinite(p))
                     prev = p;
             }
@@ -316,14 +322,14 @@ static int noise_floor(const modal_model *m, frf_result *r, cli_notes *nt)
     for (size_t k = 0; k < r->nf; k++)
         for (size_t o = 0; o < r->nout; o++)
             for (size_t t = 0; t < r->ninp; t++)
-                r->mag[(k * r->nout + o) * r->ninp + t] = cabs(computed(r, k, o, t));
+                r->mag[at(r, k, o, t)] = cabs(computed(r, k, o, t));
     double arm = modal_noise_arm(m);
     for (size_t k = 0; k < r->nf; k++)
         for (size_t t = 0; t < r->ninp; t++) {
             double big[4] = {0, 0, 0, 0}, scale[4];
             for (size_t o = 0; o < r->nout; o++)
                 big[unit_group(m, r, o)] = fmax(big[unit_group(m, r, o)],
-                                                r->mag[(k * r->nout + o) * r->ninp + t]);
+                                                r->mag[at(r, k, o, t)]);
             for (size_t b = 0; b < r->nref; b++) {
                 size_t col = r->ref[b];
                 int g = r->rows[col].rotational;
@@ -333,8 +339,8 @@ static int noise_floor(const modal_model *m, frf_result *r, cli_notes *nt)
             scale[2] = big[2];
             scale[3] = big[3];
             for (size_t o = 0; o < r->nout; o++) {
-                double a = r->mag[(k * r->nout + o) * r->ninp + t];
-                unsigned char *z = &r->zero[(k * r->nout + o) * r->ninp + t];
+                double a = r->mag[at(r, k, o, t)];
+                unsigned char *z = &r->zero[at(r, k, o, t)];
                 *z = (unsigned char)modal_noise_below(a, scale[unit_group(m, r, o)]);
                 count[o] += *z && a != 0.0;
             }
